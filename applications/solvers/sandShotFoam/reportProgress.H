@@ -1,0 +1,26 @@
+// One progress line per step: simulated time, particles and sand mass
+// (injected so far, in the domain), and the estimated wall time left.
+{
+    const scalar massInDomain = returnReduce
+    (
+        sandCloud.massInSystem(),
+        sumOp<scalar>()
+    );
+    scalar massInjected = 0;
+    forAll(sandCloud.injectors(), i)
+    {
+        massInjected += sandCloud.injectors()[i].massInjected();
+    }
+
+    const scalar elapsed = runTime.elapsedClockTime();
+    const scalar done =
+        (runTime.value() - runTime.startTime().value())
+       /max(runTime.endTime().value() - runTime.startTime().value(), VSMALL);
+
+    Info<< "progress: t = " << runTime.timeName()
+        << " s, particles = " << returnReduce(sandCloud.size(), sumOp<label>())
+        << ", sand injected = " << massInjected
+        << " kg, in domain = " << massInDomain << " kg"
+        << ", wall time left ~ "
+        << (done > 0 ? elapsed*(1 - done)/done : 0) << " s" << endl;
+}

@@ -1,0 +1,57 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Function
+    contactLaw::constantTorqueRolling
+
+Description
+    Constant-torque rolling resistance (seed paper eq. 4; model A of Ai,
+    Chen, Rotter & Ooi, Powder Technol. 206 (2011) 269):
+
+        T_rol,i = -(w_rel/|w_rel|) mu_r R_eq |F_n|,   w_rel = w_i - w_j
+
+    with R_eq = R* (R_i for a wall); body j receives -T_rol,i.
+
+    The torque is limited so that on its own it cannot reverse w_rel within
+    one step: |T| <= |w_rel|/(dt (1/I_i + 1/I_j)). Without the limit the
+    constant torque flips sign every step once the spin has died out
+    (the chatter Ai et al. describe); with it a rolling sphere comes to rest.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactLaw_constantTorqueRolling_H
+#define contactLaw_constantTorqueRolling_H
+
+#include "contactGeometry.H"
+#include "contactCoefficients.H"
+
+namespace contactLaw
+{
+
+inline vec3 constantTorqueRolling
+(
+    const contactGeometry& g,
+    const contactParameters& p,
+    double normalForceMag,
+    double dt
+)
+{
+    const double spin = mag(g.relativeSpin);
+    if (spin <= 0 || p.rollingResistance <= 0)
+    {
+        return vec3();
+    }
+
+    double torque = p.rollingResistance*g.effectiveRadius*normalForceMag;
+    const double stopping = spin/(dt*g.inverseInertiaSum);
+    if (torque > stopping)
+    {
+        torque = stopping;
+    }
+
+    return (-torque/spin)*g.relativeSpin;
+}
+
+} // End namespace contactLaw
+
+#endif

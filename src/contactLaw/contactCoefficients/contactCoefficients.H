@@ -1,0 +1,169 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Class
+    contactLaw::materialCoefficients, contactLaw::contactCoefficients,
+    contactLaw::contactParameters
+
+Description
+    The coefficients of the green-sand contact law and the one place their
+    admissible ranges are stated:
+
+        youngsModulus      E     [Pa]     > 0
+        poissonsRatio      nu    [-]      in (-1, 0.5)
+        restitution        e     [-]      in (0, 1]
+        staticFriction     mu_s  [-]      >= 0
+        rollingResistance  mu_r  [-]      >= 0
+        cohesionEnergy     W     [J/m^2]  >= 0
+
+    contactParameters holds the effective quantities of one contact type
+    (particle-particle or particle-wall), computed once from the two
+    materials (closures of ../shared/design/physics.md; Di Renzo & Di Maio,
+    Chem. Eng. Sci. 59 (2004) 525; the same as OpenFOAM's
+    PairSpringSliderDashpot for equal materials):
+
+        1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j
+        1/G* = 2 (2 - nu_i)(1 + nu_i)/E_i + 2 (2 - nu_j)(1 + nu_j)/E_j
+
+    and the damping ratio beta that reproduces the restitution e exactly for
+    a Hertz impact (restitutionDamping.H).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactLaw_contactCoefficients_H
+#define contactLaw_contactCoefficients_H
+
+#include "restitutionDamping.H"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+
+namespace contactLaw
+{
+
+//- Elastic constants of one material (particle or wall)
+struct materialCoefficients
+{
+    double youngsModulus = 0;
+    double poissonsRatio = 0;
+};
+
+//- Dissipative and adhesive coefficients of one contact type
+struct contactCoefficients
+{
+    double restitution = 1;
+    double staticFriction = 0;
+    double rollingResistance = 0;
+    double cohesionEnergy = 0;
+};
+
+
+//- Admissible range of one coefficient keyword
+struct coefficientRange
+{
+    double lower;
+    bool lowerIncluded;
+    double upper;
+    bool upperIncluded;
+};
+
+
+//- The range of a known keyword; false if the keyword is not a coefficient
+inline bool rangeOf(const std::string& keyword, coefficientRange& range)
+{
+    const double inf = std::numeric_limits<double>::infinity();
+
+    if (keyword == "youngsModulus") range = {0, false, inf, false};
+    else if (keyword == "poissonsRatio") range = {-1, false, 0.5, false};
+    else if (keyword == "restitution") range = {0, false, 1, true};
+    else if
+    (
+        keyword == "staticFriction"
+     || keyword == "rollingResistance"
+     || keyword == "cohesionEnergy"
+    )
+    {
+        range = {0, true, inf, false};
+    }
+    else return false;
+
+    return true;
+}
+
+
+//- Why a value is not admissible for a keyword; empty when it is
+inline std::string coefficientError(const std::string& keyword, double value)
+{
+    coefficientRange r;
+    if (!rangeOf(keyword, r))
+    {
+        return "unknown contact-law coefficient '" + keyword + "'";
+    }
+
+    const bool aboveLower = r.lowerIncluded ? value >= r.lower : value > r.lower;
+    const bool belowUpper = r.upperIncluded ? value <= r.upper : value < r.upper;
+
+    if (std::isfinite(value) && aboveLower && belowUpper)
+    {
+        return std::string();
+    }
+
+    std::ostringstream os;
+    os  << keyword << " = " << value << " is outside its admissible range "
+        << (r.lowerIncluded ? '[' : '(') << r.lower << ", ";
+    if (std::isinf(r.upper)) os << "inf";
+    else os << r.upper;
+    os  << (r.upperIncluded ? ']' : ')');
+    return os.str();
+}
+
+
+//- Effective parameters of one contact type, ready for the kernel
+struct contactParameters
+{
+    double effectiveYoungsModulus = 0;   // E*
+    double effectiveShearModulus = 0;    // G*
+    double dampingRatio = 0;             // beta
+    double staticFriction = 0;           // mu_s
+    double rollingResistance = 0;        // mu_r
+    double cohesionEnergy = 0;           // W
+};
+
+
+//- Combine two materials and the contact coefficients
+inline contactParameters makeContactParameters
+(
+    const materialCoefficients& i,
+    const materialCoefficients& j,
+    const contactCoefficients& c
+)
+{
+    contactParameters p;
+
+    p.effectiveYoungsModulus =
+        1.0
+       /(
+            (1 - i.poissonsRatio*i.poissonsRatio)/i.youngsModulus
+          + (1 - j.poissonsRatio*j.poissonsRatio)/j.youngsModulus
+        );
+
+    p.effectiveShearModulus =
+        1.0
+       /(
+            2*(2 - i.poissonsRatio)*(1 + i.poissonsRatio)/i.youngsModulus
+          + 2*(2 - j.poissonsRatio)*(1 + j.poissonsRatio)/j.youngsModulus
+        );
+
+    p.dampingRatio = hertzDampingRatio(c.restitution);
+    p.staticFriction = c.staticFriction;
+    p.rollingResistance = c.rollingResistance;
+    p.cohesionEnergy = c.cohesionEnergy;
+
+    return p;
+}
+
+} // End namespace contactLaw
+
+#endif

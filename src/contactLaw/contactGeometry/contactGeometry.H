@@ -1,0 +1,139 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Class
+    contactLaw::body, contactLaw::contactGeometry
+
+Description
+    The kinematics of one contact, seen from body i: unit normal n from j to
+    i, overlap delta, relative velocity of i's surface against j's at the
+    contact point, relative spin, and the effective radius, mass and inverse
+    moments of inertia (solid spheres, I = 2/5 m R^2).
+
+    Pair (i, j):  n = (r_i - r_j)/|r_i - r_j|,  delta = R_i + R_j - |r_i - r_j|
+                  v_c = v_i - v_j - (R_i w_i + R_j w_j) x n
+                  R* = R_i R_j/(R_i + R_j),  m* = m_i m_j/(m_i + m_j)
+    Wall:         j is the wall site (nearest wall point) moving at U_w,
+                  with infinite radius and mass and no spin:
+                  R* = R_i, m* = m_i, lever arm and 1/I of the wall zero.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactLaw_contactGeometry_H
+#define contactLaw_contactGeometry_H
+
+#include "contactVector.H"
+
+namespace contactLaw
+{
+
+//- A spherical body as the kernel sees it
+struct body
+{
+    vec3 position;
+    vec3 velocity;
+    vec3 omega;
+    double radius = 0;
+    double mass = 0;
+};
+
+
+struct contactGeometry
+{
+    vec3 normal;                 // unit, from j to i
+    double overlap = 0;          // > 0 in contact
+    vec3 contactVelocity;        // of i's surface relative to j's
+    double normalSpeed = 0;      // contactVelocity & n (< 0 approaching)
+    vec3 tangentialVelocity;     // contactVelocity minus its normal part
+    vec3 relativeSpin;           // w_i - w_j
+    double effectiveRadius = 0;  // R*
+    double effectiveMass = 0;    // m*
+    double minRadius = 0;        // R_min
+    double armI = 0;             // lever arm of i (R_i)
+    double armJ = 0;             // lever arm of j (R_j; 0 for a wall)
+    double inverseInertiaSum = 0;// 1/I_i + 1/I_j
+
+    bool touching() const { return overlap > 0; }
+};
+
+
+namespace detail
+{
+    inline void completeVelocities(contactGeometry& g)
+    {
+        g.normalSpeed = dot(g.contactVelocity, g.normal);
+        g.tangentialVelocity = g.contactVelocity - g.normalSpeed*g.normal;
+    }
+}
+
+
+//- Geometry of the contact between two particles
+inline contactGeometry pairGeometry(const body& i, const body& j)
+{
+    contactGeometry g;
+
+    const vec3 rij = i.position - j.position;
+    const double dist = mag(rij);
+
+    g.overlap = i.radius + j.radius - dist;
+    if (!g.touching() || dist <= 0)
+    {
+        return g;
+    }
+
+    g.normal = (1.0/dist)*rij;
+    g.armI = i.radius;
+    g.armJ = j.radius;
+    g.contactVelocity =
+        i.velocity - j.velocity
+      - cross(i.radius*i.omega + j.radius*j.omega, g.normal);
+    detail::completeVelocities(g);
+    g.relativeSpin = i.omega - j.omega;
+    g.effectiveRadius = i.radius*j.radius/(i.radius + j.radius);
+    g.effectiveMass = i.mass*j.mass/(i.mass + j.mass);
+    g.minRadius = i.radius < j.radius ? i.radius : j.radius;
+    g.inverseInertiaSum =
+        1.0/(0.4*i.mass*i.radius*i.radius)
+      + 1.0/(0.4*j.mass*j.radius*j.radius);
+
+    return g;
+}
+
+
+//- Geometry of the contact between a particle and a wall site
+inline contactGeometry wallGeometry
+(
+    const body& i,
+    const vec3& wallPoint,
+    const vec3& wallVelocity
+)
+{
+    contactGeometry g;
+
+    const vec3 riw = i.position - wallPoint;
+    const double dist = mag(riw);
+
+    g.overlap = i.radius - dist;
+    if (!g.touching() || dist <= 0)
+    {
+        return g;
+    }
+
+    g.normal = (1.0/dist)*riw;
+    g.armI = i.radius;
+    g.armJ = 0;
+    g.contactVelocity =
+        i.velocity - wallVelocity - cross(i.radius*i.omega, g.normal);
+    detail::completeVelocities(g);
+    g.relativeSpin = i.omega;
+    g.effectiveRadius = i.radius;
+    g.effectiveMass = i.mass;
+    g.minRadius = i.radius;
+    g.inverseInertiaSum = 1.0/(0.4*i.mass*i.radius*i.radius);
+
+    return g;
+}
+
+} // End namespace contactLaw
+
+#endif

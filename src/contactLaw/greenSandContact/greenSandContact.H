@@ -1,0 +1,78 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Function
+    contactLaw::greenSandContact
+
+Description
+    The green-sand contact law of the seed paper (eqs. 1-7), composed from
+    its parts; the one place the law is written. Pure: it knows the two
+    bodies' state (contactGeometry), the coefficients of the contact type
+    and the contact's tangential history, nothing of the mesh.
+
+        F_n   = hertzNormal + constantCohesion             (along n)
+        F_t   = mindlinTangential(|F_n|)                   (capped by Coulomb)
+        T_rol = constantTorqueRolling(|F_n|)
+        force on i  = F_n n + F_t,           force on j = -force on i
+        torque on i = -R_i n x F_t + T_rol
+        torque on j = -R_j n x F_t - T_rol
+
+    Outside contact the history is cleared and nothing is returned.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactLaw_greenSandContact_H
+#define contactLaw_greenSandContact_H
+
+#include "hertzNormal.H"
+#include "constantCohesion.H"
+#include "mindlinTangential.H"
+#include "constantTorqueRolling.H"
+
+namespace contactLaw
+{
+
+struct contactForces
+{
+    vec3 forceOnI;
+    vec3 torqueOnI;
+    vec3 torqueOnJ;
+    double normalForce = 0;   // signed, along n (> 0 repulsive)
+};
+
+
+inline contactForces greenSandContact
+(
+    const contactGeometry& g,
+    const contactParameters& p,
+    vec3& tangentialHistory,
+    double dt
+)
+{
+    contactForces f;
+
+    if (!g.touching())
+    {
+        tangentialHistory = vec3();
+        return f;
+    }
+
+    f.normalForce = hertzNormal(g, p) + constantCohesion(g, p);
+    const double normalMag = std::abs(f.normalForce);
+
+    const vec3 tangential =
+        mindlinTangential(g, p, normalMag, tangentialHistory, dt);
+    const vec3 rolling = constantTorqueRolling(g, p, normalMag, dt);
+
+    const vec3 nCrossFt = cross(g.normal, tangential);
+
+    f.forceOnI = f.normalForce*g.normal + tangential;
+    f.torqueOnI = -g.armI*nCrossFt + rolling;
+    f.torqueOnJ = -g.armJ*nCrossFt - rolling;
+
+    return f;
+}
+
+} // End namespace contactLaw
+
+#endif

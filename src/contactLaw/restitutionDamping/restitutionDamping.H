@@ -1,0 +1,111 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Function
+    contactLaw::hertzRestitution, contactLaw::hertzDampingRatio,
+    contactLaw::linearSpringDampingRatio
+
+Description
+    The damping ratio beta of the non-linear (Tsuji-type) dashpot
+
+        N_n = 2 sqrt(5/6) beta sqrt(S_n m*),   S_n = 2 E* sqrt(R* delta)
+
+    that makes a Hertz impact rebound at exactly the restitution e.
+
+    The usual closure beta = -ln e/sqrt(pi^2 + ln^2 e) (EDEM, LIGGGHTS) comes
+    from the linear spring-dashpot; with the Hertz spring and a dashpot that
+    cannot pull it rebounds at 0.40 for e = 0.3, 0.63 for 0.6 and 0.902 for
+    0.9 (hertzRestitution of that beta). With
+    k_n = 4/3 E* sqrt(R*) the damped Hertz impact, scaled by its initial
+    speed, is one ODE with beta as its only parameter (Tsuji, Tanaka &
+    Ishida, Powder Technol. 71 (1992) 239: e does not depend on the speed):
+
+        x'' = -max(0, x^(3/2) + sqrt(5) beta x^(1/4) x'),  x(0) = 0, x'(0) = 1
+
+    (the repulsive force is not allowed to turn attractive: a dashpot
+    cannot pull), and e(beta) = -x' when the force vanishes. It is
+    integrated with RK4 and inverted by bisection, once per coefficient set.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef contactLaw_restitutionDamping_H
+#define contactLaw_restitutionDamping_H
+
+#include <cmath>
+
+namespace contactLaw
+{
+
+//- Restitution of the scaled damped Hertz impact for a damping ratio beta
+inline double hertzRestitution(double beta, double step = 2e-4)
+{
+    const double gamma = std::sqrt(5.0)*beta;
+
+    auto accel = [gamma](double x, double v)
+    {
+        if (x <= 0) return 0.0;
+        const double f = std::pow(x, 1.5) + gamma*std::pow(x, 0.25)*v;
+        return f > 0 ? -f : 0.0;
+    };
+
+    double x = 0, v = 1;
+    for (long n = 0; n < 100000000L; ++n)
+    {
+        const double k1x = v, k1v = accel(x, v);
+        const double k2x = v + 0.5*step*k1v;
+        const double k2v = accel(x + 0.5*step*k1x, k2x);
+        const double k3x = v + 0.5*step*k2v;
+        const double k3v = accel(x + 0.5*step*k2x, k3x);
+        const double k4x = v + step*k3v;
+        const double k4v = accel(x + step*k3x, k4x);
+
+        const double xNew = x + step/6*(k1x + 2*k2x + 2*k3x + k4x);
+        const double vNew = v + step/6*(k1v + 2*k2v + 2*k3v + k4v);
+
+        // Contact over: overlap gone, or the force clamped to zero while
+        // separating (free flight from then on)
+        if (xNew <= 0)
+        {
+            return -vNew;
+        }
+        if (vNew < 0 && accel(xNew, vNew) == 0)
+        {
+            return -vNew;
+        }
+        x = xNew;
+        v = vNew;
+    }
+    return 0;
+}
+
+
+//- Damping ratio giving restitution e in (0, 1] for a Hertz impact
+inline double hertzDampingRatio(double e)
+{
+    if (e >= 1) return 0;
+
+    // e(beta) decreases monotonically; bracket then bisect
+    double lo = 0, hi = 1;
+    while (hertzRestitution(hi) > e && hi < 1e6) hi *= 2;
+
+    for (int iter = 0; iter < 60 && (hi - lo) > 1e-10*hi; ++iter)
+    {
+        const double mid = 0.5*(lo + hi);
+        if (hertzRestitution(mid) > e) lo = mid;
+        else hi = mid;
+    }
+    return 0.5*(lo + hi);
+}
+
+
+//- The linear spring-dashpot closure, for comparison only
+inline double linearSpringDampingRatio(double e)
+{
+    const double pi = 3.14159265358979323846;
+    const double lnE = std::log(e);
+    return -lnE/std::sqrt(pi*pi + lnE*lnE);
+}
+
+} // End namespace contactLaw
+
+#endif

@@ -1,0 +1,24 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Description
+    Adds the project's sub-models to the run-time selection tables of
+    OpenFOAM's basicKinematicCollidingCloud: the green-sand contact law for
+    particle-particle (greenSandPair) and particle-wall (greenSandWall)
+    contacts, and the particleHistory cloud function object.
+
+\*---------------------------------------------------------------------------*/
+
+#include "basicKinematicCollidingCloud.H"
+
+#include "GreenSandPair.H"
+#include "GreenSandWall.H"
+#include "ParticleHistory.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+makePairModelType(GreenSandPair, basicKinematicCollidingCloud);
+makeWallModelType(GreenSandWall, basicKinematicCollidingCloud);
+makeCloudFunctionObjectType(ParticleHistory, basicKinematicCollidingCloud);
+
+// ************************************************************************* //

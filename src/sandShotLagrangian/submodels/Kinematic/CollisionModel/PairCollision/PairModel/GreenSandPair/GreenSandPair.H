@@ -1,0 +1,136 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Class
+    Foam::GreenSandPair
+
+Group
+    grpLagrangianIntermediateCollisionPairSubModels
+
+Description
+    Particle-particle contacts of the green-sand contact law (Hertz-Mindlin
+    with non-linear damping, Coulomb cap, constant JKR cohesion,
+    constant-torque rolling resistance), evaluated by the pure kernel
+    contactLaw::greenSandContact. The tangential overlap is kept in the
+    parcels' pair collision records (both parcels, opposite signs, so that
+    the history survives processor boundaries as for the stock models).
+
+    The particle material (youngsModulus, poissonsRatio) is read from the
+    cloud's constantProperties, next to rho0.
+
+    Collision sub-steps: the Rayleigh time t_R of the smallest particle
+    (contactLaw::rayleighTime) bounds the sub-step deltaT/nSubCycles. With
+    nSubCycles given, a sub-step above rayleighTimeFraction*t_R stops the
+    run naming both numbers; without it, nSubCycles is chosen so that the
+    sub-step is at most rayleighTimeFraction*t_R.
+
+Usage
+    \verbatim
+    pairModel greenSandPair;
+
+    greenSandPairCoeffs
+    {
+        restitution          0.3;     // e, (0, 1]
+        staticFriction       0.6;     // mu_s,p-p
+        rollingResistance    0.1;     // mu_r,p-p
+        cohesionEnergy       0.05;    // W [J/m^2]
+        rayleighTimeFraction 0.2;     // optional, default 0.2
+        nSubCycles           20;      // optional, default: from t_R
+    }
+    \endverbatim
+
+SourceFiles
+    GreenSandPair.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef GreenSandPair_H
+#define GreenSandPair_H
+
+#include "PairModel.H"
+#include "contactCoefficients.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class CloudType>
+class GreenSandPair
+:
+    public PairModel<CloudType>
+{
+    // Private data
+
+        //- Particle material, from constantProperties
+        contactLaw::materialCoefficients particle_;
+
+        //- Effective particle-particle parameters for the kernel
+        contactLaw::contactParameters params_;
+
+        //- Largest admissible sub-step as a fraction of the Rayleigh time
+        scalar rayleighTimeFraction_;
+
+        //- User-set number of sub-steps (0: chosen from the Rayleigh time)
+        label nSubCycles_;
+
+        //- Last reported number of sub-steps
+        mutable label reportedSubCycles_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("greenSandPair");
+
+
+    // Constructors
+
+        //- Construct from dictionary
+        GreenSandPair(const dictionary& dict, CloudType& cloud);
+
+
+    //- Destructor
+    virtual ~GreenSandPair() = default;
+
+
+    // Member Functions
+
+        //- The particle material
+        const contactLaw::materialCoefficients& particleMaterial() const
+        {
+            return particle_;
+        }
+
+        //- Smallest Rayleigh time of the particles on all processors
+        //  (VGREAT when there are none)
+        scalar minRayleighTime() const;
+
+        //- Whether the model controls the collision sub-step
+        virtual bool controlsTimestep() const;
+
+        //- Number of collision sub-steps in this fluid step
+        virtual label nSubCycles() const;
+
+        //- Calculate the pair interaction between parcels
+        virtual void evaluatePair
+        (
+            typename CloudType::parcelType& pA,
+            typename CloudType::parcelType& pB
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "GreenSandPair.C"
+#endif
+
+#endif
+
+// ************************************************************************* //

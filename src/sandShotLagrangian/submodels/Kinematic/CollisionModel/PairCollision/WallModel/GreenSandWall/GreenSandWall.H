@@ -1,0 +1,131 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Class
+    Foam::GreenSandWall
+
+Group
+    grpLagrangianIntermediateCollisionWallSubModels
+
+Description
+    Particle-wall contacts of the green-sand contact law, with their own
+    coefficient set (mu_s,p-w, mu_r,p-w, W_p-w, restitution) and the wall's
+    elastic constants, evaluated by the pure kernel
+    contactLaw::greenSandContact against each wall site that PairCollision
+    finds within a particle radius. The wall moves with the carrier-phase
+    velocity U on its patch (a moving wall is a U boundary condition). The
+    tangential overlap is kept in the parcel's wall collision records.
+
+    Sharp sites (edges, corners) get no cohesion, as in OpenFOAM's
+    WallSpringSliderDashpot, so that a particle on an edge is not glued
+    twice. The particle material is read from constantProperties.
+
+Usage
+    \verbatim
+    wallModel greenSandWall;
+
+    greenSandWallCoeffs
+    {
+        youngsModulus     2e11;   // wall material [Pa]
+        poissonsRatio     0.3;    // wall material
+        restitution       0.3;
+        staticFriction    0.5;    // mu_s,p-w
+        rollingResistance 0.1;    // mu_r,p-w
+        cohesionEnergy    0;      // W_p-w [J/m^2]
+    }
+    \endverbatim
+
+SourceFiles
+    GreenSandWall.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef GreenSandWall_H
+#define GreenSandWall_H
+
+#include "WallModel.H"
+#include "contactCoefficients.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class CloudType>
+class GreenSandWall
+:
+    public WallModel<CloudType>
+{
+    // Private data
+
+        //- Effective particle-wall parameters for the kernel
+        contactLaw::contactParameters params_;
+
+        //- The same without cohesion, for sharp (edge) sites
+        contactLaw::contactParameters sharpParams_;
+
+
+    // Private Member Functions
+
+        //- Interaction with one wall site
+        void evaluateSite
+        (
+            typename CloudType::parcelType& p,
+            const point& site,
+            const WallSiteData<vector>& data,
+            const contactLaw::contactParameters& params
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("greenSandWall");
+
+
+    // Constructors
+
+        //- Construct from dictionary
+        GreenSandWall(const dictionary& dict, CloudType& cloud);
+
+
+    //- Destructor
+    virtual ~GreenSandWall() = default;
+
+
+    // Member Functions
+
+        //- Effective contact radius of a particle
+        virtual scalar pREff(const typename CloudType::parcelType& p) const;
+
+        //- The pair model sets the sub-step (Rayleigh time of the particle)
+        virtual bool controlsTimestep() const;
+
+        //- Number of sub-steps this model asks for
+        virtual label nSubCycles() const;
+
+        //- Calculate the wall interaction for a parcel
+        virtual void evaluateWall
+        (
+            typename CloudType::parcelType& p,
+            const List<point>& flatSitePoints,
+            const List<WallSiteData<vector>>& flatSiteData,
+            const List<point>& sharpSitePoints,
+            const List<WallSiteData<vector>>& sharpSiteData
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "GreenSandWall.C"
+#endif
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,81 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+\*---------------------------------------------------------------------------*/
+
+#include "greenSandCoefficients.H"
+#include "IOstreams.H"
+#include "error.H"
+
+// * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * * //
+
+Foam::scalar Foam::greenSandCoefficients::read
+(
+    const dictionary& dict,
+    const word& keyword
+)
+{
+    if (!dict.found(keyword, keyType::LITERAL))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Missing green-sand contact coefficient '" << keyword
+            << "' in dictionary " << dict.name() << nl
+            << exit(FatalIOError);
+    }
+
+    // A malformed entry is reported by OpenFOAM's own reader
+    const scalar value = dict.get<scalar>(keyword, keyType::LITERAL);
+
+    const std::string why = contactLaw::coefficientError(keyword, value);
+    if (!why.empty())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Invalid green-sand contact coefficient in dictionary "
+            << dict.name() << ": " << why.c_str() << nl
+            << exit(FatalIOError);
+    }
+
+    return value;
+}
+
+
+contactLaw::materialCoefficients Foam::greenSandCoefficients::readMaterial
+(
+    const dictionary& dict
+)
+{
+    contactLaw::materialCoefficients m;
+    m.youngsModulus = read(dict, "youngsModulus");
+    m.poissonsRatio = read(dict, "poissonsRatio");
+    return m;
+}
+
+
+contactLaw::contactCoefficients Foam::greenSandCoefficients::readContact
+(
+    const dictionary& dict
+)
+{
+    contactLaw::contactCoefficients c;
+    c.restitution = read(dict, "restitution");
+    c.staticFriction = read(dict, "staticFriction");
+    c.rollingResistance = read(dict, "rollingResistance");
+    c.cohesionEnergy = read(dict, "cohesionEnergy");
+    return c;
+}
+
+
+void Foam::greenSandCoefficients::report
+(
+    const word& contactType,
+    const contactLaw::contactParameters& p
+)
+{
+    Info<< "    green-sand contact law, " << contactType << ": E* = "
+        << p.effectiveYoungsModulus << " Pa, G* = "
+        << p.effectiveShearModulus << " Pa, damping ratio = "
+        << p.dampingRatio << ", mu_s = " << p.staticFriction
+        << ", mu_r = " << p.rollingResistance
+        << ", W = " << p.cohesionEnergy << " J/m^2" << endl;
+}
+
+// ************************************************************************* //
