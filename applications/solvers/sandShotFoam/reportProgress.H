@@ -22,5 +22,5 @@
         << ", sand injected = " << massInjected
         << " kg, in domain = " << massInDomain << " kg"
         << ", wall time left ~ "
-        << (done > 0 ? elapsed*(1 - done)/done : 0) << " s" << endl;
+        << (done > 0 ? max(elapsed*(1 - done)/done, 0) : 0) << " s" << endl;
 }

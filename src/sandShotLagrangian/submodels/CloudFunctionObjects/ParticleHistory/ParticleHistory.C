@@ -16,8 +16,9 @@ void Foam::ParticleHistory<CloudType>::openFile()
         return;
     }
 
+    const Time& time = this->owner().time();
     const fileName dir =
-        this->outputDir()/this->owner().time().timeName();
+        this->outputDir()/time.timeName(time.startTime().value());
     mkDir(dir);
 
     filePtr_.reset(new OFstream(dir/"particleHistory.dat"));

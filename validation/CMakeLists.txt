@@ -1,0 +1,56 @@
+# sandShotFoam validation: unit tests of the header-only contact-law kernel
+# (src/contactLaw), built with CMake and run with ctest, independently of
+# OpenFOAM and wmake.
+#
+#   cmake -S validation -B /tmp/unitbuild
+#   cmake --build /tmp/unitbuild -j2
+#   (cd /tmp/unitbuild && ctest --output-on-failure)
+
+cmake_minimum_required(VERSION 3.16)
+project(sandShotFoamTests CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+enable_testing()
+
+# GTest::gtest_main from CMake >= 3.20 / GTest's own config; GTest::Main before
+if(TARGET GTest::gtest_main)
+    set(gtestMain GTest::gtest_main)
+else()
+    set(gtestMain GTest::Main)
+endif()
+
+# The kernel: one include folder per part. lnInclude is skipped: it is the
+# symlink farm wmake generates (git-ignored) and may be absent or stale.
+file(GLOB contactLawEntries LIST_DIRECTORIES true
+    "${CMAKE_CURRENT_SOURCE_DIR}/../src/contactLaw/*")
+foreach(entry IN LISTS contactLawEntries)
+    get_filename_component(entryName "${entry}" NAME)
+    if(IS_DIRECTORY "${entry}" AND NOT entryName STREQUAL "lnInclude")
+        include_directories("${entry}")
+    endif()
+endforeach()
+
+
+# Unit tests
+# ~~~~~~~~~~
+
+add_executable(greenSandContactTest unit/greenSandContactTest.C)
+# .C is OpenFOAM's C++ extension; say so rather than rely on the default list
+set_source_files_properties(unit/greenSandContactTest.C PROPERTIES LANGUAGE CXX)
+target_compile_options(greenSandContactTest PRIVATE -Wall -Wextra)
+target_link_libraries(greenSandContactTest PRIVATE ${gtestMain})
+
+# One ctest test per TEST, named unit.<Suite>.<Name>
+gtest_discover_tests(greenSandContactTest TEST_PREFIX "unit.")
+
+
+# Verification cases
+# ~~~~~~~~~~~~~~~~~~
+# Scripted verification cases (not yet written) register themselves here.
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/verification/tests.cmake OPTIONAL)

@@ -1,0 +1,181 @@
+"""Helpers shared by the verification scripts of sandShotFoam.
+
+Each check clones a case of run/verification/ into validation/build/, edits
+it with foamDictionary, runs its Allrun (blockMesh + sandShotFoam), reads the
+outputs and compares quantities with analytic references. Every comparison
+prints quantity, value, reference, relative error and tolerance; the script
+exits non-zero if any comparison fails. Python standard library only.
+"""
+
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
+CASES = os.path.join(ROOT, 'run', 'verification')
+BUILD = os.path.join(ROOT, 'validation', 'build', 'verification')
+
+_results = []
+
+
+def clone(case, name=None):
+    """Copy run/verification/<case> (set-up only) to the build folder."""
+    dst = os.path.join(BUILD, name or case)
+    if os.path.exists(dst):
+        shutil.rmtree(dst)
+    src = os.path.join(CASES, case)
+    keep = ('0', 'constant', 'system', 'Allrun', 'Allclean')
+    os.makedirs(dst)
+    for entry in os.listdir(src):
+        if entry in keep:
+            s = os.path.join(src, entry)
+            if os.path.isdir(s):
+                shutil.copytree(s, os.path.join(dst, entry),
+                                ignore=shutil.ignore_patterns('polyMesh'))
+            else:
+                shutil.copy2(s, dst)
+    return dst
+
+
+def set_entry(case, dict_file, entry, value):
+    """foamDictionary -entry ENTRY -set VALUE on a case file."""
+    subprocess.run(['foamDictionary', '-entry', entry, '-set', str(value),
+                    os.path.join(case, dict_file)],
+                   check=True, stdout=subprocess.DEVNULL)
+
+
+def run(case, expect_failure=False):
+    """Run the case's Allrun; return the solver log text."""
+    proc = subprocess.run([os.path.join(case, 'Allrun')], cwd=case,
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True)
+    log = ''
+    logfile = os.path.join(case, 'log.sandShotFoam')
+    if os.path.exists(logfile):
+        with open(logfile) as f:
+            log = f.read()
+    failed = proc.returncode != 0 or 'FOAM FATAL' in log
+    if failed and not expect_failure:
+        sys.stdout.write(proc.stdout + log[-4000:])
+        raise SystemExit('case %s failed' % case)
+    return log
+
+
+def particle_history(case):
+    """{(origProc, origId): [rows]} from the particleHistory file.
+
+    A row is (t, d, x, y, z, Ux, Uy, Uz, wx, wy, wz).
+    """
+    base = os.path.join(case, 'postProcessing', 'lagrangian')
+    path = None
+    for dirpath, _, files in os.walk(base):
+        if 'particleHistory.dat' in files:
+            path = os.path.join(dirpath, 'particleHistory.dat')
+    if path is None:
+        raise SystemExit('no particleHistory.dat in %s' % base)
+    tracks = {}
+    with open(path) as f:
+        for line in f:
+            if line.startswith('#') or not line.strip():
+                continue
+            v = line.split()
+            key = (int(v[1]), int(v[2]))
+            row = [float(v[0])] + [float(x) for x in v[3:]]
+            tracks.setdefault(key, []).append(row)
+    return tracks
+
+
+def check(quantity, value, reference, rel_tol=None, abs_tol=None):
+    """Record and print one comparison; relative (or absolute) tolerance."""
+    err = value - reference
+    rel = abs(err)/abs(reference) if reference != 0 else float('inf')
+    if rel_tol is not None:
+        ok = rel <= rel_tol
+        tol = '%.3g %%' % (100*rel_tol)
+    else:
+        ok = abs(err) <= abs_tol
+        tol = 'abs %.3g' % abs_tol
+    _results.append(ok)
+    print('%-52s %14.6g %14.6g %9.3f %% %10s  %s'
+          % (quantity, value, reference, 100*rel if math.isfinite(rel)
+             else float('nan'), tol, 'PASS' if ok else 'FAIL'))
+    return ok
+
+
+def require(quantity, condition, detail=''):
+    """Record and print a yes/no check."""
+    _results.append(bool(condition))
+    print('%-52s %40s  %s' % (quantity, detail, 'PASS' if condition
+                                 else 'FAIL'))
+
+
+def header(title):
+    print('\n== %s' % title)
+    print('%-52s %14s %14s %11s %10s' % ('quantity', 'value', 'reference',
+                                         'rel.error', 'tolerance'))
+
+
+def finish():
+    n_fail = _results.count(False)
+    print('\n%d checks, %d failed' % (len(_results), n_fail))
+    sys.exit(1 if n_fail or not _results else 0)
+
+
+def crossing(t0, f0, t1, f1):
+    """Time at which a linearly interpolated f crosses zero."""
+    return t0 + (t1 - t0)*f0/(f0 - f1)
+
+
+def contact_interval(times, gaps):
+    """Start, end of the first contact (gap < 0) and minimum gap, with
+    linear interpolation of the crossings and a parabola at the minimum."""
+    start = end = None
+    for k in range(1, len(gaps)):
+        if start is None and gaps[k - 1] >= 0 > gaps[k]:
+            start = crossing(times[k - 1], gaps[k - 1], times[k], gaps[k])
+        elif start is not None and gaps[k - 1] < 0 <= gaps[k]:
+            end = crossing(times[k - 1], gaps[k - 1], times[k], gaps[k])
+            break
+    k = min(range(len(gaps)), key=lambda i: gaps[i])
+    gmin = gaps[k]
+    if 0 < k < len(gaps) - 1:
+        a, b, c = gaps[k - 1], gaps[k], gaps[k + 1]
+        denom = a - 2*b + c
+        if denom > 0:
+            gmin = b - (a - c)**2/(8*denom)
+    return start, end, gmin
+
+
+def get_entry(case, dict_file, entry):
+    """foamDictionary -entry ENTRY -value, as float when it is a number."""
+    out = subprocess.run(['foamDictionary', '-entry', entry, '-value',
+                          os.path.join(case, dict_file)], check=True,
+                         stdout=subprocess.PIPE, text=True).stdout.strip()
+    try:
+        return float(out)
+    except ValueError:
+        return out
+
+
+CLOUD = 'constant/sandCloudProperties'
+PAIR = 'subModels/pairCollisionCoeffs/greenSandPairCoeffs/'
+WALL = 'subModels/pairCollisionCoeffs/greenSandWallCoeffs/'
+
+
+def materials(case):
+    """Particle and wall elastic constants and density of a case."""
+    g = lambda e: get_entry(case, CLOUD, e)
+    return dict(E=g('constantProperties/youngsModulus'),
+                nu=g('constantProperties/poissonsRatio'),
+                rho=g('constantProperties/rho0'),
+                Ew=g(WALL + 'youngsModulus'),
+                nuw=g(WALL + 'poissonsRatio'))
+
+
+def effective_moduli(E1, nu1, E2, nu2):
+    """E*, G* of ../shared/design/physics.md."""
+    Es = 1/((1 - nu1**2)/E1 + (1 - nu2**2)/E2)
+    Gs = 1/(2*(2 - nu1)*(1 + nu1)/E1 + 2*(2 - nu2)*(1 + nu2)/E2)
+    return Es, Gs
