@@ -63,27 +63,40 @@ def run(case, expect_failure=False):
     return log
 
 
+def run_solver(case, log_name='log.restart'):
+    """Run sandShotFoam on a case directly (e.g. a restart); return log."""
+    proc = subprocess.run(['sandShotFoam', '-case', case],
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True)
+    with open(os.path.join(case, log_name), 'w') as f:
+        f.write(proc.stdout)
+    return proc.returncode, proc.stdout
+
+
 def particle_history(case):
     """{(origProc, origId): [rows]} from the particleHistory file.
 
     A row is (t, d, x, y, z, Ux, Uy, Uz, wx, wy, wz).
     """
     base = os.path.join(case, 'postProcessing', 'lagrangian')
-    path = None
+    paths = []
     for dirpath, _, files in os.walk(base):
         if 'particleHistory.dat' in files:
-            path = os.path.join(dirpath, 'particleHistory.dat')
-    if path is None:
+            paths.append(os.path.join(dirpath, 'particleHistory.dat'))
+    if not paths:
         raise SystemExit('no particleHistory.dat in %s' % base)
+    # One file per (re)start time folder: read them in time order
+    paths.sort(key=lambda p: float(os.path.basename(os.path.dirname(p))))
     tracks = {}
-    with open(path) as f:
-        for line in f:
-            if line.startswith('#') or not line.strip():
-                continue
-            v = line.split()
-            key = (int(v[1]), int(v[2]))
-            row = [float(v[0])] + [float(x) for x in v[3:]]
-            tracks.setdefault(key, []).append(row)
+    for path in paths:
+        with open(path) as f:
+            for line in f:
+                if line.startswith('#') or not line.strip():
+                    continue
+                v = line.split()
+                key = (int(v[1]), int(v[2]))
+                row = [float(v[0])] + [float(x) for x in v[3:]]
+                tracks.setdefault(key, []).append(row)
     return tracks
 
 

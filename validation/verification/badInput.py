@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""Bad input stops the run with an error naming the file and keyword.
+
+On the normalImpact case:
+- a negative, an out-of-range and a missing coefficient, and a malformed
+  value, each stop sandShotFoam with a FOAM FATAL (IO) ERROR whose text
+  names the keyword and constant/sandCloudProperties;
+- an unsafe collision sub-step (above 0.2 Rayleigh times) stops the run
+  with a message giving both numbers; restarted from a written time with
+  that step, the run stops and the written time is intact and readable.
+"""
+
+import os
+import re
+import subprocess
+import verification as V
+
+CONST = 'constantProperties/'
+
+
+def expect_error(label, edit, must_contain):
+    case = V.clone('normalImpact', 'badInput-' + label.replace(' ', '-'))
+    edit(case)
+    log = V.run(case, expect_failure=True)
+    fatal = 'FOAM FATAL' in log
+    missing = [s for s in must_contain if s not in log]
+    V.require('%s: stops with an error' % label, fatal)
+    V.require('%s: error names %s' % (label, ', '.join(must_contain)),
+              fatal and not missing, 'missing %s' % missing if missing
+              else '')
+    return case, log
+
+
+def remove(entry):
+    def edit(case):
+        subprocess.run(['foamDictionary', '-entry', entry, '-remove',
+                        os.path.join(case, V.CLOUD)], check=True,
+                       stdout=subprocess.DEVNULL)
+    return edit
+
+
+def setter(entry, value, dict_file=V.CLOUD):
+    return lambda case: V.set_entry(case, dict_file, entry, value)
+
+
+def main():
+    V.header('Bad input')
+    where = 'sandCloudProperties'
+    expect_error('negative restitution', setter(V.PAIR + 'restitution', -0.3),
+                 ['restitution', where, 'greenSandPairCoeffs'])
+    expect_error('restitution above 1', setter(V.WALL + 'restitution', 1.2),
+                 ['restitution', where, 'greenSandWallCoeffs'])
+    expect_error('Poisson ratio 0.5', setter(CONST + 'poissonsRatio', 0.5),
+                 ['poissonsRatio', where, 'constantProperties'])
+    expect_error('negative friction', setter(V.WALL + 'staticFriction', -1),
+                 ['staticFriction', where])
+    expect_error('missing rolling resistance',
+                 remove(V.PAIR + 'rollingResistance'),
+                 ['rollingResistance', where, 'Missing'])
+    expect_error('malformed cohesion', setter(V.PAIR + 'cohesionEnergy',
+                                              'abc'),
+                 ['cohesionEnergy', where])
+
+    # Unsafe sub-step: 1e-4 s with one sub-step; t_R = 1.22e-4 s
+    _, log = expect_error(
+        'unsafe sub-step', lambda c: (
+            V.set_entry(c, 'system/controlDict', 'deltaT', 1e-4),
+            V.set_entry(c, V.CLOUD, V.PAIR + 'nSubCycles', 1)),
+        ['Unsafe collision sub-step', 'nSubCycles', where])
+    nums = re.search(r'= (\S+) s exceeds rayleighTimeFraction\*t_R = \S+ = '
+                     r'(\S+) s', log)
+    V.require('unsafe sub-step: message gives sub-step and limit',
+              nums is not None, '%s s > %s s' % nums.groups() if nums
+              else '')
+
+    # Restart from a written time with an unsafe step: written data kept
+    case = V.clone('normalImpact', 'badInput-restart')
+    V.set_entry(case, 'system/controlDict', 'endTime', 0.0005)
+    V.run(case)
+    written = os.path.join(case, '0.0005', 'lagrangian', 'sandCloud',
+                           'positions')
+    before = open(written).read()
+    V.set_entry(case, 'system/controlDict', 'startFrom', 'latestTime')
+    V.set_entry(case, 'system/controlDict', 'endTime', 0.001)
+    V.set_entry(case, 'system/controlDict', 'deltaT', 1e-4)
+    _, log = V.run_solver(case)
+    V.require('restart with unsafe step: stops with the sub-step error',
+              'Unsafe collision sub-step' in log)
+    V.require('restart with unsafe step: written time 0.0005 unchanged',
+              os.path.exists(written) and open(written).read() == before)
+    V.finish()
+
+
+if __name__ == '__main__':
+    main()
