@@ -46,11 +46,12 @@ target_compile_options(greenSandContactTest PRIVATE -Wall -Wextra)
 target_link_libraries(greenSandContactTest PRIVATE ${gtestMain})
 
 # One ctest test per TEST, named unit.<Suite>.<Name>
-gtest_discover_tests(greenSandContactTest TEST_PREFIX "unit.")
+gtest_discover_tests(greenSandContactTest TEST_PREFIX "unit."
+    PROPERTIES LABELS unit)
 
 
 # Verification cases
 # ~~~~~~~~~~~~~~~~~~
-# Scripted verification cases (not yet written) register themselves here.
+# Scripted verification cases (validation/verification/tests.cmake)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/verification/tests.cmake OPTIONAL)

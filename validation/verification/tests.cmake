@@ -1,0 +1,15 @@
+# sandShotFoam verification cases: each script clones a case of
+# run/verification/, runs sandShotFoam on it and compares with analytic
+# references (see the script's docstring). They need the OpenFOAM
+# environment of etc/bashrc, which validation/Alltest sources.
+
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
+        badInput restart)
+    add_test(NAME verification.${check}
+        COMMAND ${Python3_EXECUTABLE}
+            ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
+    set_tests_properties(verification.${check} PROPERTIES
+        LABELS verification TIMEOUT 1200)
+endforeach()
