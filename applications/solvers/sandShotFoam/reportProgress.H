@@ -1,5 +1,6 @@
 // One progress line per step: simulated time, particles and sand mass
-// (injected so far, in the domain), and the estimated wall time left.
+// (injected so far, in the domain, left the domain through open patches),
+// and the estimated wall time left.
 {
     const scalar massInDomain = returnReduce
     (
@@ -20,7 +21,8 @@
     Info<< "progress: t = " << runTime.timeName()
         << " s, particles = " << returnReduce(sandCloud.size(), sumOp<label>())
         << ", sand injected = " << massInjected
-        << " kg, in domain = " << massInDomain << " kg"
+        << " kg, in domain = " << massInDomain
+        << " kg, escaped = " << massInjected - massInDomain << " kg"
         << ", wall time left ~ "
         << (done > 0 ? max(elapsed*(1 - done)/done, 0) : 0) << " s" << endl;
 }

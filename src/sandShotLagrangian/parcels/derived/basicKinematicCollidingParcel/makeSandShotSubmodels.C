@@ -5,7 +5,8 @@ Description
     Adds the project's sub-models to the run-time selection tables of
     OpenFOAM's basicKinematicCollidingCloud: the green-sand contact law for
     particle-particle (greenSandPair) and particle-wall (greenSandWall)
-    contacts, and the particleHistory cloud function object.
+    contacts, the shot-slot injection (shotSlotInjection) and the
+    particleHistory cloud function object.
 
 \*---------------------------------------------------------------------------*/
 
@@ -14,11 +15,13 @@ Description
 #include "GreenSandPair.H"
 #include "GreenSandWall.H"
 #include "ParticleHistory.H"
+#include "ShotSlotInjection.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 makePairModelType(GreenSandPair, basicKinematicCollidingCloud);
 makeWallModelType(GreenSandWall, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(ParticleHistory, basicKinematicCollidingCloud);
+makeInjectionModelType(ShotSlotInjection, basicKinematicCollidingCloud);
 
 // ************************************************************************* //
