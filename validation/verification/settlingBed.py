@@ -5,8 +5,8 @@
 under the full green-sand law. Checked from the solver log of every step:
 - the particle count equals the number of injected positions, at every
   step after injection, exactly;
-- the mass in the system equals N rho pi d^3/6 at every step (round-off,
-  1e-12 relative);
+- the mass in the system equals N rho pi d^3/6 at every step, to the
+  10 significant digits the log prints (1e-9 relative);
 - the linear kinetic energy falls below 1e-4 M g d (M the bed mass, d the
   diameter: a mean speed of about 1.4 mm/s) before the end (0.25 s), and
   the rotational kinetic energy below the same threshold.
@@ -55,7 +55,7 @@ def main():
               % len(rows))
     worst = max(abs(r['mass'] - mass)/mass for r in rows)
     V.check('largest relative mass error over all steps', worst, 0,
-            abs_tol=1e-12)
+            abs_tol=1e-9)
     threshold = 1e-4*mass*9.81*d
     below = [r['t'] for r in rows if r['ke'] < threshold and r['t'] > 0.05]
     V.require('kinetic energy < 1e-4 M g d = %.3g J' % threshold,

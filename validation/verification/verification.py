@@ -20,22 +20,34 @@ BUILD = os.path.join(ROOT, 'validation', 'build', 'verification')
 _results = []
 
 
+def is_output(entry):
+    """Whether a case folder entry is a run output (not set-up)."""
+    if entry.startswith(('log.', 'processor')) or entry.endswith('.foam'):
+        return True
+    if entry in ('postProcessing', 'dynamicCode'):
+        return True
+    try:
+        return float(entry) != 0
+    except ValueError:
+        return False
+
+
 def clone(case, name=None):
     """Copy run/verification/<case> (set-up only) to the build folder."""
     dst = os.path.join(BUILD, name or case)
     if os.path.exists(dst):
         shutil.rmtree(dst)
     src = os.path.join(CASES, case)
-    keep = ('0', 'constant', 'system', 'Allrun', 'Allclean')
     os.makedirs(dst)
     for entry in os.listdir(src):
-        if entry in keep:
-            s = os.path.join(src, entry)
-            if os.path.isdir(s):
-                shutil.copytree(s, os.path.join(dst, entry),
-                                ignore=shutil.ignore_patterns('polyMesh'))
-            else:
-                shutil.copy2(s, dst)
+        if is_output(entry):
+            continue
+        s = os.path.join(src, entry)
+        if os.path.isdir(s):
+            shutil.copytree(s, os.path.join(dst, entry),
+                            ignore=shutil.ignore_patterns('polyMesh'))
+        else:
+            shutil.copy2(s, dst)
     return dst
 
 
