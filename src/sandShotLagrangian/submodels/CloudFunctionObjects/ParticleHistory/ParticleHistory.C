@@ -4,7 +4,6 @@
 
 #include "ParticleHistory.H"
 #include "Pstream.H"
-#include "ListListOps.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 

@@ -141,12 +141,6 @@ public:
 
     // Member Functions
 
-        //- Lattice points of one layer
-        label nLattice() const
-        {
-            return lattice_.size();
-        }
-
         //- End time of injection
         virtual scalar timeEnd() const;
 

@@ -96,12 +96,6 @@ public:
 
     // Member Functions
 
-        //- The particle material
-        const contactLaw::materialCoefficients& particleMaterial() const
-        {
-            return particle_;
-        }
-
         //- Smallest Rayleigh time of the particles on all processors
         //  (VGREAT when there are none)
         scalar minRayleighTime() const;
