@@ -10,13 +10,24 @@ Group
 Description
     Transient solver for the sand shot of green-sand moulding machines: a
     cloud of colliding sand particles (DEM, green-sand contact law:
-    greenSandPair / greenSandWall) in a mould chamber.
+    greenSandPair / greenSandWall) blown into a mould chamber by air that
+    escapes through vents (ventPressure / ventVelocity patches, grouped and
+    opened in constant/ventSettings).
 
-    This version computes the granular phase only: the air is at rest (the
-    carrier fields are read for the cloud, and the wall velocity comes from
-    the U boundary conditions). Each write time holds the standard
-    Lagrangian output (positions, d, U, angularMomentum, ...) and the spin
-    "omega".
+    The cloud's solution dictionary decides the coupling:
+    - coupled true: the air is incompressible with the continuous-phase
+      fraction alpha_c = 1 - theta and the cloud's momentum source, solved
+      with PIMPLE each time step after the cloud has advanced (DPMFoam's
+      scheme);
+    - coupled false: DEM only; the air is not solved and stays as read
+      (at rest), and the wall velocities come from the U boundary
+      conditions.
+
+    Each write time holds the standard Lagrangian output (positions, d, U,
+    angularMomentum, ...), the spin "omega", alphac and, coupled, p, U and
+    phi. The log reports the sand mass balance every step; the mass balance
+    and the air flows are also written as time series to
+    postProcessing/sandShot/<startTime>/.
 
 Usage
     sandShotFoam [-cloud sandCloud] [-parallel]
@@ -24,8 +35,10 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "airPhase.H"
 #include "basicKinematicCollidingCloud.H"
 #include "writeParticleSpin.H"
+#include "sandShotReport.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -61,6 +74,9 @@ int main(int argc, char *argv[])
 
         sandCloud.evolve();
 
+        air.correctAlphac(sandCloud);
+        air.solve(sandCloud, g);
+
         runTime.write();
 
         if (runTime.writeTime())
@@ -68,7 +84,7 @@ int main(int argc, char *argv[])
             writeParticleSpin(sandCloud);
         }
 
-        #include "reportProgress.H"
+        report.write();
 
         runTime.printExecutionTime(Info);
     }

@@ -5,8 +5,9 @@ Description
     Adds the project's sub-models to the run-time selection tables of
     OpenFOAM's basicKinematicCollidingCloud: the green-sand contact law for
     particle-particle (greenSandPair) and particle-wall (greenSandWall)
-    contacts, the shot-slot injection (shotSlotInjection) and the
-    particleHistory cloud function object.
+    contacts, the shot-slot injection (shotSlotInjection), the vents'
+    patch interaction (ventInteraction) and the particleHistory cloud
+    function object.
 
 \*---------------------------------------------------------------------------*/
 
@@ -16,6 +17,7 @@ Description
 #include "GreenSandWall.H"
 #include "ParticleHistory.H"
 #include "ShotSlotInjection.H"
+#include "VentInteraction.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -23,5 +25,6 @@ makePairModelType(GreenSandPair, basicKinematicCollidingCloud);
 makeWallModelType(GreenSandWall, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(ParticleHistory, basicKinematicCollidingCloud);
 makeInjectionModelType(ShotSlotInjection, basicKinematicCollidingCloud);
+makePatchInteractionModelType(VentInteraction, basicKinematicCollidingCloud);
 
 // ************************************************************************* //

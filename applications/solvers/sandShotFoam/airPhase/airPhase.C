@@ -1,0 +1,421 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+\*---------------------------------------------------------------------------*/
+
+#include "airPhase.H"
+#include "zeroGradientFvPatchFields.H"
+#include "ventPressureFvPatchScalarField.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::airPhase::readNonNegative
+(
+    const word& key,
+    const scalar deflt
+) const
+{
+    const scalar value = properties_.getOrDefault<scalar>(key, deflt);
+    if (value < 0)
+    {
+        FatalIOErrorInFunction(properties_)
+            << key << " = " << value << " must not be negative in "
+            << properties_.name() << nl << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+Foam::tmp<Foam::volScalarField> Foam::airPhase::theta
+(
+    const basicKinematicCollidingCloud& cloud
+) const
+{
+    tmp<volScalarField> tTheta
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                "theta",
+                mesh_.time().timeName(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE,
+                false
+            ),
+            mesh_,
+            dimensionedScalar(dimless, Zero),
+            zeroGradientFvPatchScalarField::typeName
+        )
+    );
+    volScalarField& theta = tTheta.ref();
+    theta.primitiveFieldRef() = cloud.theta()().primitiveField();
+    theta.correctBoundaryConditions();
+
+    if (thetaSmoothingLength_ > 0)
+    {
+        const dimensionedScalar l2
+        (
+            "l2",
+            dimArea,
+            sqr(thetaSmoothingLength_)
+        );
+        const volScalarField theta0("theta0", theta);
+
+        // Solver controls: fvSolution's "theta" entry if given
+        dictionary controls;
+        controls.add("solver", "PCG");
+        controls.add("preconditioner", "DIC");
+        controls.add("tolerance", 1e-10);
+        controls.add("relTol", 0.0);
+        const dictionary solvers
+        (
+            mesh_.solutionDict().subOrEmptyDict("solvers")
+        );
+
+        fvScalarMatrix smoothing
+        (
+            fvm::Sp(dimensionedScalar("one", dimless, 1.0), theta)
+          - fvm::laplacian(l2, theta)
+         ==
+            theta0
+        );
+        smoothing.solve
+        (
+            solvers.found("theta") ? solvers.subDict("theta") : controls
+        );
+        theta.clip(0, 1);
+    }
+
+    return tTheta;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::airPhase::airPhase(fvMesh& mesh)
+:
+    mesh_(mesh),
+    properties_
+    (
+        IOobject
+        (
+            "transportProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    ),
+    rhoInf_("rhoInf", dimDensity, properties_),
+    nu_("nu", dimViscosity, properties_),
+    U_
+    (
+        IOobject
+        (
+            "U",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh
+    ),
+    rho_(IOobject("rho", mesh.time().timeName(), mesh), mesh, rhoInf_),
+    mu_(IOobject("mu", mesh.time().timeName(), mesh), mesh, rhoInf_*nu_),
+    alphac_
+    (
+        IOobject
+        (
+            "alphac",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    alphacMin_(readNonNegative("alphacMin", 0.36)),
+    thetaSmoothingLength_(readNonNegative("thetaSmoothingLength", 0)),
+    coupled_(false),
+    pRefCell_(0),
+    pRefValue_(0)
+{
+    if (rhoInf_.value() <= 0 || nu_.value() <= 0)
+    {
+        FatalIOErrorInFunction(properties_)
+            << "rhoInf and nu must be positive in " << properties_.name()
+            << nl << exit(FatalIOError);
+    }
+    if (alphacMin_ <= 0 || alphacMin_ >= 1)
+    {
+        FatalIOErrorInFunction(properties_)
+            << "alphacMin = " << alphacMin_ << " must be in (0, 1) in "
+            << properties_.name() << nl << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::airPhase::couple(const bool coupled)
+{
+    coupled_ = coupled;
+    if (!coupled_)
+    {
+        Info<< "Air: not solved (cloud coupled false): DEM with the air as "
+            << "read" << nl << endl;
+        return;
+    }
+
+    Info<< "Air: coupled both ways to the cloud, PIMPLE" << nl << endl;
+
+    const Time& runTime = mesh_.time();
+    pimple_.reset(new pimpleControl(mesh_));
+
+    Info<< "Reading field p" << endl;
+    p_.reset
+    (
+        new volScalarField
+        (
+            IOobject
+            (
+                "p",
+                runTime.timeName(),
+                mesh_,
+                IOobject::MUST_READ,
+                IOobject::AUTO_WRITE
+            ),
+            mesh_
+        )
+    );
+
+    phi_.reset
+    (
+        new surfaceScalarField
+        (
+            IOobject
+            (
+                "phi",
+                runTime.timeName(),
+                mesh_,
+                IOobject::READ_IF_PRESENT,
+                IOobject::AUTO_WRITE
+            ),
+            fvc::flux(U_)
+        )
+    );
+
+    setRefCell(p_(), pimple_->dict(), pRefCell_, pRefValue_);
+    mesh_.setFluxRequired(p_->name());
+
+    alphacf_.reset
+    (
+        new surfaceScalarField("alphacf", fvc::interpolate(alphac_))
+    );
+    alphaPhi_.reset
+    (
+        new surfaceScalarField("alphaPhi", alphacf_()*phi_())
+    );
+
+    transport_.reset(new singlePhaseTransportModel(U_, phi_()));
+    turbulence_ = turbulenceModelType::New
+    (
+        alphac_,
+        U_,
+        alphaPhi_(),
+        phi_(),
+        transport_()
+    );
+}
+
+
+void Foam::airPhase::correctAlphac(const basicKinematicCollidingCloud& cloud)
+{
+    alphac_ = max(1 - theta(cloud), alphacMin_);
+    alphac_.correctBoundaryConditions();
+
+    if (coupled_)
+    {
+        alphacf_() = fvc::interpolate(alphac_);
+        alphaPhi_() = alphacf_()*phi_();
+    }
+}
+
+
+void Foam::airPhase::solve
+(
+    basicKinematicCollidingCloud& cloud,
+    const dimensionedVector& g
+)
+{
+    if (!coupled_)
+    {
+        return;
+    }
+
+    volScalarField& p = p_();
+    surfaceScalarField& phi = phi_();
+    const surfaceScalarField& alphacf = alphacf_();
+    volVectorField& U = U_;
+    pimpleControl& pimple = pimple_();
+
+    transport_->correct();
+    mu_ = rho_*transport_->nu();
+
+    // Cloud momentum source: the implicit part stays in the matrix, the
+    // explicit part is treated as a body force in the flux (as DPMFoam)
+    fvVectorMatrix cloudSU(cloud.SU(U));
+    volVectorField cloudVolSUSu
+    (
+        IOobject("cloudVolSUSu", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensionedVector(cloudSU.dimensions()/dimVolume, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    );
+    cloudVolSUSu.primitiveFieldRef() = -cloudSU.source()/mesh_.V();
+    cloudVolSUSu.correctBoundaryConditions();
+    cloudSU.source() = Zero;
+
+    while (pimple.loop())
+    {
+        fvVectorMatrix UEqn
+        (
+            fvm::ddt(alphac_, U) + fvm::div(alphaPhi_(), U)
+          - fvm::Sp(fvc::ddt(alphac_) + fvc::div(alphaPhi_()), U)
+          + turbulence_->divDevRhoReff(U)
+         ==
+            (1.0/rho_)*cloudSU
+        );
+        UEqn.relax();
+
+        volScalarField rAU(1.0/UEqn.A());
+        surfaceScalarField rAUf("Dp", fvc::interpolate(rAU));
+
+        const surfaceScalarField phiForces
+        (
+            fvc::flux(rAU*cloudVolSUSu/rho_) + rAUf*(g & mesh_.Sf())
+        );
+
+        if (pimple.momentumPredictor())
+        {
+            Foam::solve
+            (
+                UEqn
+             ==
+                fvc::reconstruct
+                (
+                    phiForces/rAUf - fvc::snGrad(p)*mesh_.magSf()
+                )
+            );
+        }
+
+        while (pimple.correct())
+        {
+            volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+
+            surfaceScalarField phiHbyA
+            (
+                "phiHbyA",
+                fvc::flux(HbyA) + alphacf*rAUf*fvc::ddtCorr(U, phi)
+            );
+
+            if (p.needReference())
+            {
+                adjustPhi(phiHbyA, U, p);
+            }
+
+            phiHbyA += phiForces;
+
+            // Flux-consistent walls and the vents' Robin condition
+            constrainPressure(p, U, phiHbyA, rAUf);
+            ventPressureFvPatchScalarField::constrainVents
+            (
+                p, U, phiHbyA, rAUf, alphacf
+            );
+
+            while (pimple.correctNonOrthogonal())
+            {
+                fvScalarMatrix pEqn
+                (
+                    fvm::laplacian(alphacf*rAUf, p)
+                 ==
+                    fvc::ddt(alphac_) + fvc::div(alphacf*phiHbyA)
+                );
+
+                pEqn.setReference(pRefCell_, pRefValue_);
+
+                pEqn.solve(mesh_.solver(p.select(pimple.finalInnerIter())));
+
+                if (pimple.finalNonOrthogonalIter())
+                {
+                    phi = phiHbyA - pEqn.flux()/alphacf;
+
+                    p.relax();
+
+                    U = HbyA
+                      + rAU*fvc::reconstruct
+                        (
+                            (phiForces - pEqn.flux()/alphacf)/rAUf
+                        );
+                    U.correctBoundaryConditions();
+                }
+            }
+        }
+
+        alphaPhi_() = alphacf*phi;
+
+        if (pimple.turbCorr())
+        {
+            turbulence_->correct();
+        }
+    }
+}
+
+
+Foam::scalarField Foam::airPhase::patchMassFlow() const
+{
+    scalarField flow(mesh_.boundaryMesh().size(), Zero);
+    if (coupled_)
+    {
+        forAll(flow, patchi)
+        {
+            flow[patchi] =
+                rhoInf_.value()*gSum(alphaPhi_->boundaryField()[patchi]);
+        }
+    }
+    return flow;
+}
+
+
+Foam::scalar Foam::airPhase::meanPressure() const
+{
+    if (!coupled_)
+    {
+        return 0;
+    }
+    return
+        rhoInf_.value()
+       *gSum(p_->primitiveField()*mesh_.V())/gSum(mesh_.V());
+}
+
+
+Foam::scalar Foam::airPhase::CourantNumber() const
+{
+    if (!coupled_)
+    {
+        return 0;
+    }
+    const scalarField sumPhi
+    (
+        fvc::surfaceSum(mag(phi_()))().primitiveField()
+    );
+    return
+        0.5*gMax(sumPhi/mesh_.V().field())*mesh_.time().deltaTValue();
+}
+
+
+// ************************************************************************* //

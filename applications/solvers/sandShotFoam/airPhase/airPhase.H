@@ -1,0 +1,183 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Class
+    Foam::airPhase
+
+Description
+    The air of the sand shot: incompressible, with the continuous-phase
+    volume fraction alpha_c = max(1 - theta, alphacMin) of the sand cloud,
+    coupled both ways to the cloud through OpenFOAM's cloud momentum source
+    (the cloud's SU, semi-implicit when the cloud's sourceTerms say so) and
+    solved with PIMPLE as OpenFOAM's DPMFoam does.
+
+    theta, the particle volume fraction of each cell, is smoothed by
+    implicit diffusion over a length l (solve theta_s - l^2 lap(theta_s) =
+    theta with zero-flux walls; it conserves the sand volume and spreads a
+    particle over ~l; Sun & Xiao, Int. J. Multiphase Flow 72 (2015) 233)
+    so that cells near the particle size still give a usable field.
+
+    With the cloud's "coupled false" the air is not solved: it stays as
+    read (at rest for the DEM-only sand shot) and the particles feel it
+    one way; the fields p, phi and the turbulence model are then not read.
+
+    constant/transportProperties:
+    \verbatim
+    transportModel       Newtonian;
+    rhoInf               1.2;      // kg/m^3
+    nu                   1.5e-05;  // m^2/s
+    alphacMin            0.36;     // floor on alpha_c (coupled runs)
+    thetaSmoothingLength 0.004;    // m, 0 = cell values (coupled runs)
+    \endverbatim
+
+SourceFiles
+    airPhase.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef airPhase_H
+#define airPhase_H
+
+#include "fvCFD.H"
+#include "singlePhaseTransportModel.H"
+#include "PhaseIncompressibleTurbulenceModel.H"
+#include "pimpleControl.H"
+#include "basicKinematicCollidingCloud.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                          Class airPhase Declaration
+\*---------------------------------------------------------------------------*/
+
+class airPhase
+{
+    typedef PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>
+        turbulenceModelType;
+
+    // Private data
+
+        fvMesh& mesh_;
+
+        //- constant/transportProperties (read, not registered: the
+        //  transport model registers its own copy)
+        IOdictionary properties_;
+
+        dimensionedScalar rhoInf_;
+
+        dimensionedScalar nu_;
+
+        //- Air velocity (interstitial)
+        volVectorField U_;
+
+        //- Air density and dynamic viscosity, the fields the cloud reads
+        volScalarField rho_;
+        volScalarField mu_;
+
+        //- Continuous-phase volume fraction
+        volScalarField alphac_;
+
+        scalar alphacMin_;
+
+        scalar thetaSmoothingLength_;
+
+        bool coupled_;
+
+        // Coupled air flow (created by couple())
+
+            autoPtr<pimpleControl> pimple_;
+            autoPtr<volScalarField> p_;
+            autoPtr<surfaceScalarField> phi_;
+            autoPtr<surfaceScalarField> alphacf_;
+            autoPtr<surfaceScalarField> alphaPhi_;
+            autoPtr<singlePhaseTransportModel> transport_;
+            autoPtr<turbulenceModelType> turbulence_;
+            label pRefCell_;
+            scalar pRefValue_;
+
+
+    // Private Member Functions
+
+        //- Non-negative entry of transportProperties, FatalIOError otherwise
+        scalar readNonNegative(const word& key, const scalar deflt) const;
+
+        //- Particle volume fraction of the cloud, smoothed
+        tmp<volScalarField> theta(const basicKinematicCollidingCloud&) const;
+
+
+public:
+
+    // Constructors
+
+        //- Read transportProperties and U; create rho, mu and alphac
+        explicit airPhase(fvMesh& mesh);
+
+
+    // Member Functions
+
+        //- Create (coupled) or skip (uncoupled) the air-flow fields
+        void couple(const bool coupled);
+
+        bool coupled() const
+        {
+            return coupled_;
+        }
+
+        volVectorField& U()
+        {
+            return U_;
+        }
+
+        const volScalarField& rho() const
+        {
+            return rho_;
+        }
+
+        const volScalarField& mu() const
+        {
+            return mu_;
+        }
+
+        const volScalarField& alphac() const
+        {
+            return alphac_;
+        }
+
+        scalar rhoInf() const
+        {
+            return rhoInf_.value();
+        }
+
+        //- alpha_c from the cloud's particle volume fraction
+        void correctAlphac(const basicKinematicCollidingCloud& cloud);
+
+        //- One PIMPLE solve of the air with the cloud's momentum source
+        void solve
+        (
+            basicKinematicCollidingCloud& cloud,
+            const dimensionedVector& g
+        );
+
+        //- Air mass flow [kg/s] out of each patch (coupled runs)
+        scalarField patchMassFlow() const;
+
+        //- Volume-averaged gauge pressure [Pa] (coupled runs)
+        scalar meanPressure() const;
+
+        //- Largest Courant number of the air (coupled runs)
+        scalar CourantNumber() const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,20 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Description
+    Adds the project's particle forces to the run-time selection table of
+    OpenFOAM's basicKinematicCollidingCloud (next to its own sphereDrag,
+    WenYuDrag, ErgunWenYuDrag, gravity, ...): the Di Felice dense drag
+    (DiFeliceDrag).
+
+\*---------------------------------------------------------------------------*/
+
+#include "basicKinematicCollidingCloud.H"
+
+#include "DiFeliceDragForce.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+makeParticleForceModelType(DiFeliceDragForce, basicKinematicCollidingCloud);
+
+// ************************************************************************* //

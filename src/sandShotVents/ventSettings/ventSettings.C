@@ -1,0 +1,318 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+\*---------------------------------------------------------------------------*/
+
+#include "ventSettings.H"
+#include "calculatedFvPatchFields.H"
+#include "surfaceFields.H"
+#include "HashSet.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+    defineTypeNameAndDebug(ventSettings, 0);
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::ventSettings::readNonNegative
+(
+    const dictionary& dict,
+    const word& key
+)
+{
+    const scalar value = dict.get<scalar>(key);
+    if (value < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Vent entry " << key << " = " << value << " must not be "
+            << "negative in " << dict.name() << nl << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+void Foam::ventSettings::readResistance
+(
+    const dictionary& groupDict,
+    ventGroup& group
+)
+{
+    const dictionary& rDict = groupDict.subDict("resistance");
+    const word type(rDict.get<word>("type"));
+
+    if (type == "coefficients")
+    {
+        group.linear = readNonNegative(rDict, "linear");
+        group.quadratic = readNonNegative(rDict, "quadratic");
+    }
+    else if (type == "slots")
+    {
+        const scalar phi = rDict.get<scalar>("openAreaFraction");
+        if (phi <= 0 || phi > 1)
+        {
+            FatalIOErrorInFunction(rDict)
+                << "openAreaFraction = " << phi << " must be in (0, 1] in "
+                << rDict.name() << nl << exit(FatalIOError);
+        }
+        const scalar w = readNonNegative(rDict, "slotWidth");
+        const scalar L = readNonNegative(rDict, "slotDepth");
+        if (w <= 0)
+        {
+            FatalIOErrorInFunction(rDict)
+                << "slotWidth must be positive in " << rDict.name() << nl
+                << exit(FatalIOError);
+        }
+        const scalar K =
+            rDict.found("lossCoefficient")
+          ? readNonNegative(rDict, "lossCoefficient")
+          : 1.5;
+
+        group.linear = 12*muAir_*L/(sqr(w)*phi);
+        group.quadratic = 0.5*K*rhoAir_/sqr(phi);
+    }
+    else
+    {
+        FatalIOErrorInFunction(rDict)
+            << "Unknown vent resistance type " << type << " in "
+            << rDict.name() << "; valid types: (coefficients slots)" << nl
+            << exit(FatalIOError);
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::ventSettings::ventSettings(const fvMesh& mesh)
+:
+    MeshObject<fvMesh, Foam::TopologicalMeshObject, ventSettings>(mesh),
+    dict_
+    (
+        IOobject
+        (
+            "ventSettings",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    ),
+    rhoAir_(0),
+    muAir_(0),
+    ambientPressure_(dict_.getOrDefault<scalar>("ambientPressure", 0)),
+    retention_(retentionType::stop),
+    reboundRestitution_(0),
+    reboundFriction_(0),
+    clogging_(dict_.getOrDefault<bool>("clogging", false)),
+    coverageFactor_(1),
+    minOpenFraction_(0.05),
+    groups_(),
+    patchGroup_(mesh.boundaryMesh().size(), -1),
+    openFraction_
+    (
+        IOobject
+        (
+            "ventOpenFraction",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        calculatedFvPatchScalarField::typeName
+    )
+{
+    const IOdictionary transport
+    (
+        IOobject
+        (
+            "transportProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    rhoAir_ = transport.get<dimensionedScalar>("rhoInf").value();
+    muAir_ = rhoAir_*transport.get<dimensionedScalar>("nu").value();
+
+    const word retention(dict_.getOrDefault<word>("retention", "stop"));
+    if (retention == "stop")
+    {
+        retention_ = retentionType::stop;
+    }
+    else if (retention == "rebound")
+    {
+        retention_ = retentionType::rebound;
+        const dictionary& rDict = dict_.subDict("reboundCoeffs");
+        reboundRestitution_ = readNonNegative(rDict, "e");
+        reboundFriction_ = readNonNegative(rDict, "mu");
+        if (reboundRestitution_ > 1 || reboundFriction_ > 1)
+        {
+            FatalIOErrorInFunction(rDict)
+                << "Vent rebound needs e and mu in [0, 1] in "
+                << rDict.name() << nl << exit(FatalIOError);
+        }
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict_)
+            << "retention " << retention << " is not one of (stop rebound)"
+            << " in " << dict_.name() << nl << exit(FatalIOError);
+    }
+
+    if (clogging_)
+    {
+        if (retention_ != retentionType::stop)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "clogging needs retention stop (rebounding sand does not"
+                << " stay on the vent) in " << dict_.name() << nl
+                << exit(FatalIOError);
+        }
+        const dictionary& cDict = dict_.subDict("cloggingCoeffs");
+        coverageFactor_ = readNonNegative(cDict, "coverageFactor");
+        minOpenFraction_ = readNonNegative(cDict, "minOpenFraction");
+        if (minOpenFraction_ <= 0 || minOpenFraction_ > 1)
+        {
+            FatalIOErrorInFunction(cDict)
+                << "minOpenFraction must be in (0, 1] in " << cDict.name()
+                << nl << exit(FatalIOError);
+        }
+    }
+
+    // Groups and their patches
+    const dictionary& groupsDict = dict_.subDict("groups");
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+
+    groups_.setSize(groupsDict.size());
+    label groupi = 0;
+    for (const entry& e : groupsDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(groupsDict)
+                << "Vent group " << e.keyword() << " must be a dictionary in "
+                << groupsDict.name() << nl << exit(FatalIOError);
+        }
+        const dictionary& gDict = e.dict();
+        ventGroup& group = groups_[groupi];
+        group.name = e.keyword();
+        group.open = false;
+
+        const wordRes patchNames(gDict.get<wordRes>("patches"));
+        DynamicList<label> ids;
+        for (const wordRe& name : patchNames)
+        {
+            ids.append(patches.indices(keyType(name, name.isPattern())));
+        }
+        group.patchIDs = labelHashSet(ids).sortedToc();
+        if (group.patchIDs.empty())
+        {
+            FatalIOErrorInFunction(gDict)
+                << "Vent group " << group.name << ": no patch of the mesh "
+                << "matches patches " << patchNames << " in " << gDict.name()
+                << nl << "Patches: " << patches.names() << nl
+                << exit(FatalIOError);
+        }
+        for (const label patchi : group.patchIDs)
+        {
+            if (patchGroup_[patchi] >= 0)
+            {
+                FatalIOErrorInFunction(gDict)
+                    << "Patch " << patches[patchi].name() << " is in vent "
+                    << "groups " << groups_[patchGroup_[patchi]].name
+                    << " and " << group.name << " in " << dict_.name() << nl
+                    << exit(FatalIOError);
+            }
+            patchGroup_[patchi] = groupi;
+        }
+
+        readResistance(gDict, group);
+        ++groupi;
+    }
+
+    // The vent setting: which groups are open
+    const wordList openGroups(dict_.get<wordList>("openGroups"));
+    for (const word& name : openGroups)
+    {
+        bool found = false;
+        for (ventGroup& group : groups_)
+        {
+            if (group.name == name)
+            {
+                group.open = true;
+                found = true;
+            }
+        }
+        if (!found)
+        {
+            wordList names(groups_.size());
+            forAll(groups_, i)
+            {
+                names[i] = groups_[i].name;
+            }
+            FatalIOErrorInFunction(dict_)
+                << "openGroups names vent group " << name << ", which is "
+                << "not defined in groups of " << dict_.name() << nl
+                << "Defined groups: " << names << nl << exit(FatalIOError);
+        }
+    }
+
+    Info<< "Vent settings (" << dict_.name() << "):" << nl;
+    for (const ventGroup& group : groups_)
+    {
+        Info<< "    " << group.name << ": " << (group.open ? "open" : "closed")
+            << ", patches";
+        for (const label patchi : group.patchIDs)
+        {
+            Info<< ' ' << patches[patchi].name();
+        }
+        Info<< ", dp = " << group.linear << " u + " << group.quadratic
+            << " |u| u Pa" << nl;
+    }
+    Info<< "    sand at vents: " << retention << ", clogging "
+        << (clogging_ ? "on" : "off") << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::ventSettings::resistance
+(
+    const label patchi,
+    const label facei,
+    const scalar magU
+) const
+{
+    const ventGroup& group = groups_[patchGroup_[patchi]];
+    const scalar f = openFraction_.boundaryField()[patchi][facei];
+    return group.linear/f + group.quadratic*magU/sqr(f);
+}
+
+
+void Foam::ventSettings::addCoveredArea
+(
+    const label patchi,
+    const label facei,
+    const scalar area
+) const
+{
+    if (!clogging_ || patchGroup_[patchi] < 0)
+    {
+        return;
+    }
+
+    scalarField& f = openFraction_.boundaryFieldRef()[patchi];
+    const scalar faceArea = mesh_.magSf().boundaryField()[patchi][facei];
+    f[facei] =
+        max(f[facei] - coverageFactor_*area/faceArea, minOpenFraction_);
+}
+
+
+// ************************************************************************* //

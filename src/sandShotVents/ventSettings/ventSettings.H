@@ -1,0 +1,278 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Class
+    Foam::ventSettings
+
+Description
+    The vents of a mould chamber, read from constant/ventSettings: named
+    groups of vent patches, the flow resistance of each group, which groups
+    are open (the vent setting), what happens to sand that reaches a vent,
+    and the optional clogging of vents by retained sand.
+
+    One object per mesh (a MeshObject): the vent boundary conditions of p
+    and U (ventPressure, ventVelocity) and the cloud's ventInteraction
+    patch-interaction model all read the same settings.
+
+    Pressure drop over a vent, with u the superficial air velocity through
+    the vent face (outward positive) and f the open fraction left by
+    clogging (1 for a clean vent):
+
+        dp = A/f u + B/f^2 |u| u
+
+    Resistance of a group, either given directly
+
+        resistance { type coefficients; linear A; quadratic B; }
+
+    ([A] = Pa s/m, [B] = kg/m^3), or from the vent's physical description,
+    a vent insert with parallel slots
+
+        resistance
+        {
+            type             slots;
+            openAreaFraction phi;   // slot area / vent face area
+            slotWidth        w;     // m, gap between the slot walls
+            slotDepth        L;     // m, flow length through the insert
+            lossCoefficient  K;     // entry + exit loss, default 1.5
+        }
+
+    giving A = 12 mu L/(w^2 phi) (laminar plane Poiseuille flow in the
+    slot at the slot velocity u/phi; White, Fluid Mechanics, 7th ed.,
+    sec. 6.8) and B = K rho/(2 phi^2) (sharp-edged entry K = 0.5 plus exit
+    K = 1.0 at the slot velocity; White, sec. 6.9, table 6.5).
+
+    Dictionary (constant/ventSettings):
+    \verbatim
+    openGroups      (swingPlate roof);  // the vent setting: others closed
+    ambientPressure 0;                  // Pa, gauge, outside every vent
+    retention       stop;               // stop | rebound
+    reboundCoeffs   { e 0.3; mu 0.3; }  // with retention rebound
+    clogging        false;              // vent clogging model switch
+    cloggingCoeffs
+    {
+        coverageFactor  1;    // blocked area / projected particle area
+        minOpenFraction 0.05; // a clogged vent never closes completely
+    }
+    groups
+    {
+        swingPlate { patches (swingPlateVent); resistance {...} }
+        ...
+    }
+    \endverbatim
+
+    The air density and viscosity come from constant/transportProperties
+    (rhoInf, nu).
+
+SourceFiles
+    ventSettings.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef ventSettings_H
+#define ventSettings_H
+
+#include "MeshObject.H"
+#include "fvMesh.H"
+#include "IOdictionary.H"
+#include "volFields.H"
+#include "wordRes.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+/*---------------------------------------------------------------------------*\
+                        Class ventSettings Declaration
+\*---------------------------------------------------------------------------*/
+
+class ventSettings
+:
+    public MeshObject<fvMesh, TopologicalMeshObject, ventSettings>
+{
+public:
+
+    //- What happens to a particle that reaches a vent
+    enum class retentionType { stop, rebound };
+
+    //- One named group of vent patches
+    struct ventGroup
+    {
+        word name;
+        labelList patchIDs;
+        bool open;
+
+        //- Linear resistance coefficient A of a clean vent [Pa s/m]
+        scalar linear;
+
+        //- Quadratic resistance coefficient B of a clean vent [kg/m^3]
+        scalar quadratic;
+    };
+
+
+private:
+
+    // Private data
+
+        //- The settings file
+        IOdictionary dict_;
+
+        //- Air density [kg/m^3] and dynamic viscosity [Pa s]
+        scalar rhoAir_;
+        scalar muAir_;
+
+        //- Ambient (gauge) pressure outside the vents [Pa]
+        scalar ambientPressure_;
+
+        retentionType retention_;
+
+        //- Normal restitution and tangential friction of a rebound
+        scalar reboundRestitution_;
+        scalar reboundFriction_;
+
+        //- Clogging model switch and coefficients
+        bool clogging_;
+        scalar coverageFactor_;
+        scalar minOpenFraction_;
+
+        List<ventGroup> groups_;
+
+        //- Group index of each mesh patch (-1: not a vent)
+        labelList patchGroup_;
+
+        //- Open fraction of each vent face (1 = clean); written with the
+        //  results so that clogging survives a restart
+        mutable volScalarField openFraction_;
+
+
+    // Private Member Functions
+
+        //- Read one group's resistance coefficients
+        void readResistance(const dictionary& groupDict, ventGroup& group);
+
+        //- Non-negative scalar entry; FatalIOError naming file and keyword
+        static scalar readNonNegative
+        (
+            const dictionary& dict,
+            const word& key
+        );
+
+
+public:
+
+    //- Runtime type information
+    TypeName("ventSettings");
+
+
+    // Constructors
+
+        //- Read constant/ventSettings of the mesh
+        explicit ventSettings(const fvMesh& mesh);
+
+
+    //- Destructor
+    virtual ~ventSettings() = default;
+
+
+    // Member Functions
+
+        //- The settings dictionary
+        const dictionary& dict() const
+        {
+            return dict_;
+        }
+
+        const List<ventGroup>& groups() const
+        {
+            return groups_;
+        }
+
+        //- Group index of patch patchi, -1 when it is not a vent
+        label groupOfPatch(const label patchi) const
+        {
+            return patchGroup_[patchi];
+        }
+
+        //- Is patch patchi an open vent?
+        bool isOpen(const label patchi) const
+        {
+            return patchGroup_[patchi] >= 0 && groups_[patchGroup_[patchi]].open;
+        }
+
+        scalar rhoAir() const
+        {
+            return rhoAir_;
+        }
+
+        scalar ambientPressure() const
+        {
+            return ambientPressure_;
+        }
+
+        retentionType retention() const
+        {
+            return retention_;
+        }
+
+        scalar reboundRestitution() const
+        {
+            return reboundRestitution_;
+        }
+
+        scalar reboundFriction() const
+        {
+            return reboundFriction_;
+        }
+
+        bool clogging() const
+        {
+            return clogging_;
+        }
+
+        //- Open fraction of the faces of patch patchi (1 = clean)
+        const scalarField& openFraction(const label patchi) const
+        {
+            return openFraction_.boundaryField()[patchi];
+        }
+
+        //- Resistance dp/u [Pa s/m] of face facei of vent patch patchi at
+        //  superficial speed magU [m/s]
+        scalar resistance
+        (
+            const label patchi,
+            const label facei,
+            const scalar magU
+        ) const;
+
+        //- Pressure drop [Pa] over face facei of vent patch patchi at
+        //  superficial velocity u (outward positive) [m/s]
+        scalar pressureDrop
+        (
+            const label patchi,
+            const label facei,
+            const scalar u
+        ) const
+        {
+            return resistance(patchi, facei, mag(u))*u;
+        }
+
+        //- Sand retained on face facei of vent patch patchi covers area
+        //  [m^2]: lowers that face's open fraction when clogging is on
+        void addCoveredArea
+        (
+            const label patchi,
+            const label facei,
+            const scalar area
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
