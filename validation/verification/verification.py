@@ -204,3 +204,20 @@ def effective_moduli(E1, nu1, E2, nu2):
     Es = 1/((1 - nu1**2)/E1 + (1 - nu2**2)/E2)
     Gs = 1/(2*(2 - nu1)*(1 + nu1)/E1 + 2*(2 - nu2)*(1 + nu2)/E2)
     return Es, Gs
+
+
+def time_series(case, name, folder='sandShot'):
+    """Rows of postProcessing/<folder>/<start>/<name>, all (re)starts in
+    time order, each row a list of floats; and the header's last line."""
+    import glob
+    paths = glob.glob(os.path.join(case, 'postProcessing', folder, '*', name))
+    paths.sort(key=lambda p: float(os.path.basename(os.path.dirname(p))))
+    rows, columns = [], ''
+    for path in paths:
+        with open(path) as f:
+            for line in f:
+                if line.startswith('#'):
+                    columns = line[1:].strip()
+                elif line.strip():
+                    rows.append([float(x) for x in line.split()])
+    return rows, columns

@@ -4,23 +4,111 @@
 
 #include "ShotSlotInjection.H"
 #include "mathematicalConstants.H"
+#include "Tuple2.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::scalar Foam::ShotSlotInjection<CloudType>::distance
-(
-    const scalar t
-) const
+void Foam::ShotSlotInjection<CloudType>::checkTable(const word& key) const
 {
-    return t > 0 ? speed_->integrate(0, min(t, duration_)) : 0;
+    const dictionary& d = this->coeffDict();
+    ITstream& is = d.lookup(key);
+    const token first(is);
+    if (!first.isWord() || first.wordToken() != "table")
+    {
+        return;
+    }
+
+    const List<Tuple2<scalar, scalar>> table(is);
+    if (table.empty())
+    {
+        FatalIOErrorInFunction(d)
+            << "Table " << key << " is empty in " << d.name() << nl
+            << exit(FatalIOError);
+    }
+    forAll(table, i)
+    {
+        if (i && table[i].first() <= table[i - 1].first())
+        {
+            FatalIOErrorInFunction(d)
+                << "Table " << key << " is not increasing in time: t = "
+                << table[i].first() << " follows t = "
+                << table[i - 1].first() << " (row " << i << ") in "
+                << d.name() << nl << exit(FatalIOError);
+        }
+        if (table[i].second() < 0)
+        {
+            FatalIOErrorInFunction(d)
+                << "Table " << key << " has the negative value "
+                << table[i].second() << " at t = " << table[i].first()
+                << " in " << d.name() << nl << exit(FatalIOError);
+        }
+    }
 }
 
 
 template<class CloudType>
-Foam::label Foam::ShotSlotInjection<CloudType>::layers(const scalar t) const
+Foam::scalar Foam::ShotSlotInjection<CloudType>::layerMass() const
 {
-    return label(std::floor(distance(t)/spacing_));
+    return
+        lattice_.size()*this->owner().constProps().rho0()
+       *constant::mathematical::pi/6*pow3(diameter_);
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::ShotSlotInjection<CloudType>::airSpeed() const
+{
+    const fvPatchVectorField& Up = this->owner().U().boundaryField()[patchi_];
+    const scalarField& magSf = Up.patch().magSf();
+    const scalar area = gSum(magSf);
+    return max(gSum((Up & direction_)*magSf)/max(area, VSMALL), 0);
+}
+
+
+template<class CloudType>
+void Foam::ShotSlotInjection<CloudType>::progress
+(
+    const scalar t,
+    scalar& layers,
+    scalar& distance
+)
+{
+    const scalar tEnd = min(max(t, 0), duration_);
+
+    switch (mode_)
+    {
+        case shotMode::velocity:
+        {
+            distance = speed_->integrate(0, tEnd);
+            layers = distance/spacing_;
+            break;
+        }
+        case shotMode::massFlow:
+        {
+            distance = speed_->integrate(0, tEnd);
+            layers = massFlowRate_->integrate(0, tEnd)/layerMass();
+            break;
+        }
+        case shotMode::pressureDriven:
+        {
+            // Integrated step by step with the air speed of the step
+            if (tEnd > stateTime_)
+            {
+                const scalar u = airSpeed();
+                const scalar dt = tEnd - stateTime_;
+                const scalar area = mag(span1_ ^ span2_);
+                const scalar rhoP = this->owner().constProps().rho0();
+                stateDistance_ += u*dt;
+                stateLayers_ +=
+                    rhoP*sandVolumeFraction_*u*area*dt/layerMass();
+                stateTime_ = tEnd;
+            }
+            distance = stateDistance_;
+            layers = stateLayers_;
+            break;
+        }
+    }
 }
 
 
@@ -68,6 +156,7 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
 )
 :
     InjectionModel<CloudType>(dict, owner, modelName, typeName),
+    mode_(shotMode::velocity),
     duration_(this->coeffDict().template get<scalar>("duration")),
     origin_(this->coeffDict().template get<vector>("origin")),
     span1_(this->coeffDict().template get<vector>("span1")),
@@ -76,12 +165,40 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
     diameter_(this->coeffDict().template get<scalar>("diameter")),
     spacing_(this->coeffDict().template get<scalar>("spacing")),
     jitter_(this->coeffDict().template getOrDefault<scalar>("jitter", 0)),
-    speed_(Function1<scalar>::New("speed", this->coeffDict())),
+    speed_(),
+    massFlowRate_(),
+    patchi_(-1),
+    sandVolumeFraction_(0),
     lattice_(),
-    firstNewLayer_(0),
-    distance_(0)
+    layers0_(0),
+    layers1_(0),
+    distance0_(0),
+    distance1_(0),
+    stateTime_(0),
+    stateLayers_(0),
+    stateDistance_(0)
 {
     const dictionary& d = this->coeffDict();
+
+    const word mode(d.getOrDefault<word>("mode", "velocity"));
+    if (mode == "velocity")
+    {
+        mode_ = shotMode::velocity;
+    }
+    else if (mode == "massFlow")
+    {
+        mode_ = shotMode::massFlow;
+    }
+    else if (mode == "pressureDriven")
+    {
+        mode_ = shotMode::pressureDriven;
+    }
+    else
+    {
+        FatalIOErrorInFunction(d)
+            << "mode " << mode << " is not one of (velocity massFlow "
+            << "pressureDriven) in " << d.name() << nl << exit(FatalIOError);
+    }
 
     if (duration_ <= 0)
     {
@@ -112,13 +229,79 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
 
     makeLattice();
 
+    if (mode_ == shotMode::pressureDriven)
+    {
+        const word patchName(d.get<word>("patch"));
+        patchi_ = owner.mesh().boundaryMesh().findPatchID(patchName);
+        if (patchi_ < 0)
+        {
+            FatalIOErrorInFunction(d)
+                << "patch " << patchName << " is not a patch of the mesh in "
+                << d.name() << nl << "Patches: "
+                << owner.mesh().boundaryMesh().names() << nl
+                << exit(FatalIOError);
+        }
+        sandVolumeFraction_ = d.get<scalar>("sandVolumeFraction");
+        if (sandVolumeFraction_ <= 0 || sandVolumeFraction_ >= 1)
+        {
+            FatalIOErrorInFunction(d)
+                << "sandVolumeFraction = " << sandVolumeFraction_
+                << " must be in (0, 1) in " << d.name() << nl
+                << exit(FatalIOError);
+        }
+        stateTime_ = this->template getModelProperty<scalar>("stateTime");
+        stateLayers_ = this->template getModelProperty<scalar>("stateLayers");
+        stateDistance_ =
+            this->template getModelProperty<scalar>("stateDistance");
+    }
+    else
+    {
+        checkTable("speed");
+        speed_ = Function1<scalar>::New("speed", d);
+    }
+
+    if (mode_ == shotMode::massFlow)
+    {
+        checkTable("massFlowRate");
+        massFlowRate_ = Function1<scalar>::New("massFlowRate", d);
+
+        // The layers must not come closer than the lattice spacing
+        const label nSample = 1000;
+        for (label i = 0; i <= nSample; ++i)
+        {
+            const scalar t = duration_*i/nSample;
+            const scalar mDot = massFlowRate_->value(t);
+            const scalar mDotMax = layerMass()*speed_->value(t)/spacing_;
+            if (mDot > mDotMax*(1 + 1e-9))
+            {
+                FatalIOErrorInFunction(d)
+                    << "massFlowRate " << mDot << " kg/s at t = " << t
+                    << " s exceeds " << mDotMax << " kg/s, the most this "
+                    << "lattice carries at speed " << speed_->value(t)
+                    << " m/s without overlaps, in " << d.name() << nl
+                    << exit(FatalIOError);
+            }
+        }
+    }
+
+    // Volume of the whole shot (pressure-driven: not known in advance)
+    scalar layersTotal = 0, distanceTotal = 0;
+    if (mode_ != shotMode::pressureDriven)
+    {
+        progress(duration_, layersTotal, distanceTotal);
+    }
     this->volumeTotal_ =
-        layers(duration_)*lattice_.size()
+        std::floor(layersTotal)*lattice_.size()
        *constant::mathematical::pi/6*pow3(diameter_);
 
-    Info<< "    shotSlotInjection: " << lattice_.size() << " particles a "
-        << "layer, " << layers(duration_)*lattice_.size()
-        << " in the shot" << endl;
+    Info<< "    shotSlotInjection (" << mode << "): " << lattice_.size()
+        << " particles a layer";
+    if (mode_ != shotMode::pressureDriven)
+    {
+        Info<< ", " << label(std::floor(layersTotal))*lattice_.size()
+            << " in the shot";
+    }
+    Info<< endl;
 }
 
 
@@ -129,6 +312,7 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
 )
 :
     InjectionModel<CloudType>(im),
+    mode_(im.mode_),
     duration_(im.duration_),
     origin_(im.origin_),
     span1_(im.span1_),
@@ -137,10 +321,21 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
     diameter_(im.diameter_),
     spacing_(im.spacing_),
     jitter_(im.jitter_),
-    speed_(im.speed_.clone()),
+    speed_(im.speed_.valid() ? im.speed_->clone().ptr() : nullptr),
+    massFlowRate_
+    (
+        im.massFlowRate_.valid() ? im.massFlowRate_->clone().ptr() : nullptr
+    ),
+    patchi_(im.patchi_),
+    sandVolumeFraction_(im.sandVolumeFraction_),
     lattice_(im.lattice_),
-    firstNewLayer_(im.firstNewLayer_),
-    distance_(im.distance_)
+    layers0_(im.layers0_),
+    layers1_(im.layers1_),
+    distance0_(im.distance0_),
+    distance1_(im.distance1_),
+    stateTime_(im.stateTime_),
+    stateLayers_(im.stateLayers_),
+    stateDistance_(im.stateDistance_)
 {}
 
 
@@ -160,10 +355,12 @@ Foam::label Foam::ShotSlotInjection<CloudType>::parcelsToInject
     const scalar time1
 )
 {
-    firstNewLayer_ = layers(time0) + 1;
-    distance_ = distance(time1);
+    progress(time0, layers0_, distance0_);
+    progress(time1, layers1_, distance1_);
 
-    return (layers(time1) - layers(time0))*lattice_.size();
+    const label newLayers =
+        label(std::floor(layers1_)) - label(std::floor(layers0_));
+    return max(newLayers, 0)*lattice_.size();
 }
 
 
@@ -174,8 +371,10 @@ Foam::scalar Foam::ShotSlotInjection<CloudType>::volumeToInject
     const scalar time1
 )
 {
+    const label newLayers =
+        label(std::floor(layers1_)) - label(std::floor(layers0_));
     return
-        (layers(time1) - layers(time0))*lattice_.size()
+        max(newLayers, 0)*lattice_.size()
        *constant::mathematical::pi/6*pow3(diameter_);
 }
 
@@ -192,7 +391,8 @@ void Foam::ShotSlotInjection<CloudType>::setPositionAndCell
     label& tetPti
 )
 {
-    const label layer = firstNewLayer_ + parcelI/lattice_.size();
+    const label layer =
+        label(std::floor(layers0_)) + 1 + parcelI/lattice_.size();
     const vector& site = lattice_[parcelI % lattice_.size()];
 
     // In-plane random offset, small enough that neighbours never overlap
@@ -207,10 +407,16 @@ void Foam::ShotSlotInjection<CloudType>::setPositionAndCell
     shift -= (shift & direction_)*direction_;
     shift *= 2*maxShift/max(mag(shift), SMALL)*rnd.sample01<scalar>();
 
-    // A layer that crossed the slot plane earlier in the step has advanced
-    position =
-        site + shift
-      + (0.5*diameter_ + max(distance_ - layer*spacing_, 0))*direction_;
+    // The layer crossed the slot plane during the step, when the progress
+    // reached it: it has advanced since by the distance travelled after
+    // (progress and distance interpolated linearly within the step)
+    const scalar fraction =
+        layers1_ > layers0_
+      ? min(max((layer - layers0_)/(layers1_ - layers0_), 0), 1)
+      : 1;
+    const scalar advanced = (1 - fraction)*(distance1_ - distance0_);
+
+    position = site + shift + (0.5*diameter_ + advanced)*direction_;
 
     this->findCellAtPosition(cellOwner, tetFacei, tetPti, position);
 }
@@ -225,8 +431,27 @@ void Foam::ShotSlotInjection<CloudType>::setProperties
     typename CloudType::parcelType& parcel
 )
 {
-    parcel.U() = speed_->value(time - this->SOI_)*direction_;
+    const scalar speed =
+        mode_ == shotMode::pressureDriven
+      ? airSpeed()
+      : speed_->value(time - this->SOI_);
+
+    parcel.U() = speed*direction_;
     parcel.d() = diameter_;
+}
+
+
+template<class CloudType>
+void Foam::ShotSlotInjection<CloudType>::info(Ostream& os)
+{
+    InjectionModel<CloudType>::info(os);
+
+    if (mode_ == shotMode::pressureDriven && this->writeTime())
+    {
+        this->setModelProperty("stateTime", stateTime_);
+        this->setModelProperty("stateLayers", stateLayers_);
+        this->setModelProperty("stateDistance", stateDistance_);
+    }
 }
 
 

@@ -10,16 +10,33 @@ Group
 Description
     Sand entering through the shot slot: particles of one diameter injected
     on a regular lattice over the slot's cross-section (a parallelogram
-    spanned by span1 and span2 from origin), one lattice layer each time the
-    sand has advanced one lattice spacing at the prescribed speed, a
-    Function1 of time (e.g. a table from video footage of the shot).
+    spanned by span1 and span2 from origin), layer after layer, each layer
+    moving into the chamber at the sand's speed.
 
     The lattice spacing exceeds the diameter, so injected particles never
     overlap each other: a DEM contact law must not start from an overlap.
     Each particle is moved in the slot plane by a random offset of at most
     jitter*(spacing - diameter)/2 so that the stream is not a crystal.
 
-    The mass flow follows as rho (pi d^3/6) n_lattice speed/spacing.
+    Three modes (keyword mode):
+    - velocity (default): the speed is a Function1 of time (e.g. a table
+      from video footage of the shot); one layer enters each time the sand
+      has advanced one spacing, so the mass flow follows as
+      rho (pi d^3/6) n_lattice speed/spacing;
+    - massFlow: speed and massFlowRate [kg/s] are Function1s of time; a
+      layer enters each time one layer's mass has flowed. The layers are
+      then further apart than the spacing (a mass flow that would pack
+      them closer stops the run with an error);
+    - pressureDriven: the sand enters with the air. Its speed is the mean
+      air velocity across the slot patch (patch) in the injection
+      direction, set by the air inlet condition there (e.g.
+      uniformTotalPressure with the hopper's shot pressure history), and
+      its mass flow is rho_p sandVolumeFraction speed A_slot. The filling
+      rate then follows from the pressure and the vents. Needs the coupled
+      air.
+
+    Tables of time must increase strictly and hold no negative value;
+    otherwise the run stops naming the file and entry.
 
 Usage
     \verbatim
@@ -39,6 +56,13 @@ Usage
         spacing         0.0045;         // lattice spacing, > diameter [m]
         jitter          0.5;            // in [0, 1]
         speed           table ((0 4) (0.3 4));   // [m/s]
+
+        // mode massFlow: also
+        massFlowRate    table ((0 0.5) (0.3 0.5));   // [kg/s]
+
+        // mode pressureDriven: instead of speed
+        patch              shotSlot;    // the air inlet patch of the slot
+        sandVolumeFraction 0.3;         // sand volume / stream volume
     }
     \endverbatim
 
@@ -63,7 +87,17 @@ class ShotSlotInjection
 :
     public InjectionModel<CloudType>
 {
+public:
+
+    //- How the sand's speed and mass flow are set
+    enum class shotMode { velocity, massFlow, pressureDriven };
+
+
+private:
+
     // Private data
+
+        shotMode mode_;
 
         //- Injection duration [s]
         scalar duration_;
@@ -83,24 +117,46 @@ class ShotSlotInjection
         //- Relative random in-plane offset
         scalar jitter_;
 
-        //- Injection speed against time (relative to SOI)
+        //- Injection speed against time (relative to SOI); velocity and
+        //  massFlow modes
         autoPtr<Function1<scalar>> speed_;
+
+        //- Mass flow against time (relative to SOI); massFlow mode
+        autoPtr<Function1<scalar>> massFlowRate_;
+
+        //- Air inlet patch and sand volume fraction; pressureDriven mode
+        label patchi_;
+        scalar sandVolumeFraction_;
 
         //- Lattice points in the slot plane
         List<vector> lattice_;
 
-        //- First new layer and travel distance of the current injection
-        label firstNewLayer_;
-        scalar distance_;
+        //- Progress (layers, real) and travel distance since SOI at the
+        //  start and end of the current step
+        scalar layers0_, layers1_;
+        scalar distance0_, distance1_;
+
+        //- Time (from SOI) up to which the pressure-driven state is
+        //  integrated, and that state
+        scalar stateTime_;
+        scalar stateLayers_;
+        scalar stateDistance_;
 
 
     // Private Member Functions
 
-        //- Distance travelled since SOI at time t (relative to SOI)
-        scalar distance(const scalar t) const;
+        //- Check a Function1 entry given as a table: time strictly
+        //  increasing, no negative value
+        void checkTable(const word& key) const;
 
-        //- Layers injected up to time t (relative to SOI)
-        label layers(const scalar t) const;
+        //- Mass of one lattice layer [kg]
+        scalar layerMass() const;
+
+        //- Mean air speed across the slot patch into the chamber [m/s]
+        scalar airSpeed() const;
+
+        //- Progress (layers) and distance since SOI at time t (from SOI)
+        void progress(const scalar t, scalar& layers, scalar& distance);
 
         //- Build the lattice of the slot cross-section
         void makeLattice();
@@ -182,6 +238,10 @@ public:
         {
             return true;
         }
+
+        //- Write the injection info; keeps the pressure-driven state in
+        //  the output properties for a restart
+        virtual void info(Ostream& os);
 };
 
 

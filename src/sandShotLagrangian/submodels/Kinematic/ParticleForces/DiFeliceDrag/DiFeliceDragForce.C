@@ -72,13 +72,14 @@ Foam::forceSuSp Foam::DiFeliceDragForce<CloudType>::calcCoupled
     // Re is the parcel's interstitial-slip Reynolds number
     const scalar Res = alphac*Re;
 
-    // Sp = 0.5 rho_c C_d(Re_s) (pi d^2/4) |u_r| alpha_c^(2 - chi), written
-    // as in WenYuDrag (whose exponent is -2.65 = 2 - 4.65)
+    // Total fluid force (drag/alpha_c, see the header), written as in
+    // WenYuDrag (whose exponent is -2.65 = 1 - 3.65):
+    // Sp = 0.5 rho_c C_d(Re_s) (pi d^2/4) |u_r| alpha_c^(1 - chi)
     return forceSuSp
     (
         Zero,
         (mass/p.rho())
-       *0.75*CdRe(Res)*muc*pow(alphac, 2.0 - chi(Res))/(alphac*sqr(p.d()))
+       *0.75*CdRe(Res)*muc*pow(alphac, 1.0 - chi(Res))/(alphac*sqr(p.d()))
     );
 }
 

@@ -11,7 +11,7 @@ Description
     Di Felice drag for solid spheres in a suspension (dense drag with a
     voidage function whose exponent depends on the Reynolds number):
 
-        F = 0.5 rho_c C_d (pi d^2/4) |u_r| u_r alpha_c^(2 - chi)
+        F_d = 0.5 rho_c C_d (pi d^2/4) |u_r| u_r alpha_c^(2 - chi)
 
         C_d = (0.63 + 4.8/sqrt(Re_s))^2               (Dallavalle)
 
@@ -30,17 +30,17 @@ Description
     interaction systems", Int. J. Multiphase Flow 20 (1994) 153-159
     (C_d after J.M. Dallavalle, Micromeritics, Pitman, 1948).
 
-    Convention, compared with OpenFOAM's WenYuDrag: the same Reynolds
-    number (Re_s = alpha_c Re, Re of the interstitial slip from the parcel),
-    the same slip velocity and the same implicit form (Sp only, Su = 0).
-    WenYuDrag is this expression with the fixed exponent chi = 4.65, the
-    Richardson-Zaki n: it is the total interaction force with the
-    suspension's buoyancy included. Di Felice's chi (3.7 at low and high
-    Re) is n - 1: the drag alone, meant to be applied together with the
-    pressure-gradient force on the particles. With only drag and gravity
-    (gravity in OpenFOAM is buoyant in the fluid density, 1 - rho_c/rho_p),
-    DiFeliceDrag therefore gives alpha_c times the force of the WenYu form
-    at alpha_c < 1; both agree at alpha_c = 1.
+    Convention: the model returns the total fluid force on the particle,
+    F = F_d/alpha_c, the drag plus the share of the pressure gradient that
+    the drag of the suspension sets up (in a homogeneous suspension the
+    two are in that ratio). This is the convention of OpenFOAM's WenYuDrag
+    and ErgunWenYuDrag (WenYu is F_d/alpha_c with the fixed chi = 3.65)
+    and the one DPMFoam and sandShotFoam need: their air equation holds
+    alpha_c grad(p), and no separate pressure-gradient force acts on the
+    particles. Same Reynolds number (Re_s = alpha_c Re, Re of the
+    interstitial slip from the parcel), same slip velocity and same
+    implicit form (Sp only, Su = 0) as WenYuDrag. At alpha_c = 1 all three
+    reduce to single-sphere drag (here with Dallavalle's C_d).
 
 Usage
     The carrier volume fraction field is looked up on the mesh by the name
