@@ -221,3 +221,31 @@ def time_series(case, name, folder='sandShot'):
                 elif line.strip():
                     rows.append([float(x) for x in line.split()])
     return rows, columns
+
+
+def internal_field(case, time, name):
+    """Cell values of a written field: floats (scalar) or float tuples."""
+    import re
+    with open(os.path.join(case, time, name)) as f:
+        text = f.read()
+    body = text[text.index('internalField'):]
+    uniform = re.match(r'internalField\s+uniform\s+(\(?[^;]*\)?);', body)
+    if uniform:
+        raise ValueError('%s/%s is uniform' % (time, name))
+    m = re.search(r'\n(\d+)\s*\n\(', body)
+    n = int(m.group(1))
+    lines = body[m.end():].split('\n')
+    values = []
+    for line in lines:
+        line = line.strip()
+        if not line:
+            continue
+        if line.startswith(')') and len(values) == n:
+            break
+        if line.startswith('('):
+            values.append(tuple(float(x) for x in line.strip('()').split()))
+        else:
+            values.append(float(line))
+        if len(values) == n:
+            break
+    return values

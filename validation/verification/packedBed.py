@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""A fixed packed bed with air forced through it: pressure drop against the
+Ergun equation over a range of superficial speeds.
+
+Case run/verification/packedBed: 3000 spheres of 1 mm on a simple cubic
+lattice (bed porosity 1 - pi/6 = 0.476, read back from the solver's alphac),
+30 mm deep, held in place, in a slip-walled duct; the air is coupled to the
+bed through the ErgunWenYu drag (Ergun's law at alpha_c < 0.8).
+
+Reference (Ergun, Chem. Eng. Prog. 48 (1952) 89):
+    dp/L = 150 mu (1-e)^2 U/(e^3 d^2) + 1.75 rho (1-e) U^2/(e^3 d)
+with U the superficial speed and e the bed porosity.
+- The bed's pressure drop (inlet minus outlet, the whole duct): within
+  10 %. The solver's cell-centred coupling smears the bed's two edges over
+  about half a cell each, which costs ~3 % here (1 mm cells on a 30 mm bed).
+- The pressure gradient inside the bed (from p at two cells 9 mm apart):
+  within 1 %: the drag and the air's momentum balance match exactly away
+  from the edges.
+Five speeds from 0.05 to 1 m/s (particle Reynolds number 3 to 67: viscous to
+inertial Ergun regime).
+"""
+
+import verification as V
+
+RHO, NU, D, L = 1.2, 1.5e-5, 1e-3, 0.03
+MU = RHO*NU
+NX, NY = 5, 60                     # cells across and along the duct
+DY = 1e-3                          # cell height [m]
+
+
+def ergun_gradient(u, e):
+    return (150*MU*(1 - e)**2*u/(e**3*D**2)
+            + 1.75*RHO*(1 - e)*u*u/(e**3*D))
+
+
+def cell(i, j, k):
+    return i + NX*(j + NY*k)
+
+
+def main():
+    V.header('Packed bed against the Ergun equation')
+    for u in (0.05, 0.1, 0.2, 0.5, 1.0):
+        case = V.clone('packedBed', 'packedBed-%g' % u)
+        for entry in ('boundaryField/inlet/value', 'internalField'):
+            V.set_entry(case, '0/U', entry, 'uniform (0 %g 0)' % u)
+        V.run(case)
+        rows, _ = V.time_series(case, 'surfaceFieldValue.dat',
+                                folder='inletPressure')
+        dp = RHO*rows[-1][1]                     # outlet p = 0
+        alphac = V.internal_field(case, '0.01', 'alphac')
+        bed = [a for a in alphac if a < 0.99]
+        e = sum(bed)/len(bed)
+        V.check('u = %g m/s: bed porosity' % u, e, 1 - 3.141592653589793/6,
+                rel_tol=1e-6)
+        V.check('  bed pressure drop [Pa], Re_p = %.3g' % (u*D/NU), dp,
+                ergun_gradient(u, e)*L, rel_tol=0.10)
+        p = V.internal_field(case, '0.01', 'p')
+        j1, j2 = 15, 24                          # y = 15.5 and 24.5 mm
+        grad = RHO*(p[cell(2, j1, 2)] - p[cell(2, j2, 2)])/((j2 - j1)*DY)
+        V.check('  pressure gradient inside the bed [Pa/m]', grad,
+                ergun_gradient(u, e), rel_tol=0.01)
+    V.finish()
+
+
+if __name__ == '__main__':
+    main()
