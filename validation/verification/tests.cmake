@@ -6,7 +6,8 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
-        badInput restart parallel terminalSpeed ventFlow packedBed)
+        badInput restart parallel terminalSpeed ventFlow packedBed
+        coupledShot ventBadInput)
     add_test(NAME verification.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)

@@ -219,7 +219,8 @@ def time_series(case, name, folder='sandShot'):
                 if line.startswith('#'):
                     columns = line[1:].strip()
                 elif line.strip():
-                    rows.append([float(x) for x in line.split()])
+                    rows.append([float(x) for x in
+                                 line.replace('(', ' ').replace(')', ' ').split()])
     return rows, columns
 
 
@@ -249,3 +250,21 @@ def internal_field(case, time, name):
         if len(values) == n:
             break
     return values
+
+
+def run_parallel(case, setup=(['blockMesh'],), np=2):
+    """Set the case up (commands), decomposePar and mpirun -np NP
+    sandShotFoam -parallel; return the solver log text."""
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT='1',
+               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
+    proc = None
+    for cmd in list(setup) + [['decomposePar'],
+                              ['mpirun', '--oversubscribe', '-np', str(np),
+                               'sandShotFoam', '-parallel']]:
+        proc = subprocess.run(cmd, cwd=case, env=env, text=True,
+                              stdout=subprocess.PIPE,
+                              stderr=subprocess.STDOUT)
+        if proc.returncode != 0:
+            print(proc.stdout[-3000:])
+            raise SystemExit('%s failed' % ' '.join(cmd))
+    return proc.stdout

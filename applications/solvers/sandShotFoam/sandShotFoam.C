@@ -74,6 +74,16 @@ int main(int argc, char *argv[])
 
         sandCloud.evolve();
 
+        // Sand stopped at a vent (inactive) stays at rest: contacts and drag
+        // must not build up a velocity it never moves with
+        for (auto& p : sandCloud)
+        {
+            if (!p.active())
+            {
+                p.U() = Zero;
+            }
+        }
+
         air.correctAlphac(sandCloud);
         air.solve(sandCloud, g);
 

@@ -124,26 +124,40 @@ Foam::airPhase::airPhase(fvMesh& mesh)
     ),
     rho_(IOobject("rho", mesh.time().timeName(), mesh), mesh, rhoInf_),
     mu_(IOobject("mu", mesh.time().timeName(), mesh), mesh, rhoInf_*nu_),
-    alphac_
-    (
-        IOobject
-        (
-            "alphac",
-            mesh.time().timeName(),
-            mesh,
-            IOobject::NO_READ,
-            IOobject::AUTO_WRITE
-        ),
-        mesh,
-        dimensionedScalar("one", dimless, 1.0),
-        zeroGradientFvPatchScalarField::typeName
-    ),
+    alphac_(),
     alphacMin_(readNonNegative("alphacMin", 0.36)),
     thetaSmoothingLength_(readNonNegative("thetaSmoothingLength", 0)),
     coupled_(false),
     pRefCell_(0),
     pRefValue_(0)
 {
+    IOobject alphacIO
+    (
+        "alphac",
+        mesh.time().timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    );
+    if (alphacIO.typeHeaderOk<volScalarField>(true))
+    {
+        alphac_.reset(new volScalarField(alphacIO, mesh));
+    }
+    else
+    {
+        alphacIO.readOpt() = IOobject::NO_READ;
+        alphac_.reset
+        (
+            new volScalarField
+            (
+                alphacIO,
+                mesh,
+                dimensionedScalar("one", dimless, 1.0),
+                zeroGradientFvPatchScalarField::typeName
+            )
+        );
+    }
+
     if (rhoInf_.value() <= 0 || nu_.value() <= 0)
     {
         FatalIOErrorInFunction(properties_)
@@ -214,7 +228,7 @@ void Foam::airPhase::couple(const bool coupled)
 
     alphacf_.reset
     (
-        new surfaceScalarField("alphacf", fvc::interpolate(alphac_))
+        new surfaceScalarField("alphacf", fvc::interpolate(alphac_()))
     );
     alphaPhi_.reset
     (
@@ -224,7 +238,7 @@ void Foam::airPhase::couple(const bool coupled)
     transport_.reset(new singlePhaseTransportModel(U_, phi_()));
     turbulence_ = turbulenceModelType::New
     (
-        alphac_,
+        alphac_(),
         U_,
         alphaPhi_(),
         phi_(),
@@ -235,12 +249,13 @@ void Foam::airPhase::couple(const bool coupled)
 
 void Foam::airPhase::correctAlphac(const basicKinematicCollidingCloud& cloud)
 {
-    alphac_ = max(1 - theta(cloud), alphacMin_);
-    alphac_.correctBoundaryConditions();
+    volScalarField& alphac = alphac_();
+    alphac = max(1 - theta(cloud), alphacMin_);
+    alphac.correctBoundaryConditions();
 
     if (coupled_)
     {
-        alphacf_() = fvc::interpolate(alphac_);
+        alphacf_() = fvc::interpolate(alphac_());
         alphaPhi_() = alphacf_()*phi_();
     }
 }
@@ -284,8 +299,8 @@ void Foam::airPhase::solve
     {
         fvVectorMatrix UEqn
         (
-            fvm::ddt(alphac_, U) + fvm::div(alphaPhi_(), U)
-          - fvm::Sp(fvc::ddt(alphac_) + fvc::div(alphaPhi_()), U)
+            fvm::ddt(alphac_(), U) + fvm::div(alphaPhi_(), U)
+          - fvm::Sp(fvc::ddt(alphac_()) + fvc::div(alphaPhi_()), U)
           + turbulence_->divDevRhoReff(U)
          ==
             (1.0/rho_)*cloudSU
@@ -343,7 +358,7 @@ void Foam::airPhase::solve
                 (
                     fvm::laplacian(alphacf*rAUf, p)
                  ==
-                    fvc::ddt(alphac_) + fvc::div(alphacf*phiHbyA)
+                    fvc::ddt(alphac_()) + fvc::div(alphacf*phiHbyA)
                 );
 
                 pEqn.setReference(pRefCell_, pRefValue_);

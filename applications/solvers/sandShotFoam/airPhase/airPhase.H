@@ -77,8 +77,10 @@ class airPhase
         volScalarField rho_;
         volScalarField mu_;
 
-        //- Continuous-phase volume fraction
-        volScalarField alphac_;
+        //- Continuous-phase volume fraction; 0/alphac is optional: its
+        //  boundary conditions say what is outside an inlet (fixedValue 1
+        //  at a distributor fed from an air plenum), zeroGradient otherwise
+        autoPtr<volScalarField> alphac_;
 
         scalar alphacMin_;
 
@@ -143,7 +145,7 @@ public:
 
         const volScalarField& alphac() const
         {
-            return alphac_;
+            return alphac_();
         }
 
         scalar rhoInf() const

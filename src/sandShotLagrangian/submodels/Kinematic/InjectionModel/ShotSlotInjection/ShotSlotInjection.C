@@ -12,7 +12,9 @@ template<class CloudType>
 void Foam::ShotSlotInjection<CloudType>::checkTable(const word& key) const
 {
     const dictionary& d = this->coeffDict();
-    ITstream& is = d.lookup(key);
+    // Read a copy: the entry's own stream is read again by Function1::New
+    ITstream is(d.lookup(key));
+    is.rewind();
     const token first(is);
     if (!first.isWord() || first.wordToken() != "table")
     {
@@ -75,6 +77,14 @@ void Foam::ShotSlotInjection<CloudType>::progress
 )
 {
     const scalar tEnd = min(max(t, 0), duration_);
+
+    // (v1912's table integration fails on an empty interval)
+    if (tEnd <= 0)
+    {
+        layers = 0;
+        distance = 0;
+        return;
+    }
 
     switch (mode_)
     {
@@ -321,10 +331,19 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
     diameter_(im.diameter_),
     spacing_(im.spacing_),
     jitter_(im.jitter_),
-    speed_(im.speed_.valid() ? im.speed_->clone().ptr() : nullptr),
+    // Re-read rather than clone the tables: a v1912 TableBase copy hands
+    // over its interpolator, which still points at the original's samples
+    speed_
+    (
+        im.speed_.valid()
+      ? Function1<scalar>::New("speed", im.coeffDict())
+      : nullptr
+    ),
     massFlowRate_
     (
-        im.massFlowRate_.valid() ? im.massFlowRate_->clone().ptr() : nullptr
+        im.massFlowRate_.valid()
+      ? Function1<scalar>::New("massFlowRate", im.coeffDict())
+      : nullptr
     ),
     patchi_(im.patchi_),
     sandVolumeFraction_(im.sandVolumeFraction_),
@@ -395,8 +414,11 @@ void Foam::ShotSlotInjection<CloudType>::setPositionAndCell
         label(std::floor(layers0_)) + 1 + parcelI/lattice_.size();
     const vector& site = lattice_[parcelI % lattice_.size()];
 
-    // In-plane random offset, small enough that neighbours never overlap
-    Random& rnd = this->owner().rndGen();
+    // In-plane random offset, small enough that neighbours never overlap.
+    // Seeded by the particle's layer and site, so that every processor
+    // (each tries the position; the one holding it keeps it) and a
+    // restarted run draw the same offset
+    Random rnd(1 + layer*lattice_.size() + parcelI % lattice_.size());
     const scalar maxShift = 0.5*jitter_*(spacing_ - diameter_);
     vector shift
     (

@@ -16,7 +16,8 @@ Description
     The lattice spacing exceeds the diameter, so injected particles never
     overlap each other: a DEM contact law must not start from an overlap.
     Each particle is moved in the slot plane by a random offset of at most
-    jitter*(spacing - diameter)/2 so that the stream is not a crystal.
+    jitter*(spacing - diameter)/2 so that the stream is not a crystal (the
+    same offsets in serial, parallel and restarted runs).
 
     Three modes (keyword mode):
     - velocity (default): the speed is a Function1 of time (e.g. a table

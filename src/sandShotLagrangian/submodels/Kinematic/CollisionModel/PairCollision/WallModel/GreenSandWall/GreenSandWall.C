@@ -45,12 +45,20 @@ void Foam::GreenSandWall<CloudType>::evaluateSite
     const contactLaw::contactParameters& params
 ) const
 {
+    // The mesh does not move, so a normal component of the wall's U is air
+    // passing a porous wall (a distributor, a screen), not wall motion:
+    // only the tangential part moves the contact (e.g. a turning ring)
+    const vector toSite(site - p.position());
+    const vector n(toSite/max(mag(toSite), VSMALL));
+    const vector& Uwall = data.wallData();
+    const vector UwallTangential(Uwall - (Uwall & n)*n);
+
     const contactLaw::contactGeometry g =
         contactLaw::wallGeometry
         (
             contactBody(p),
             toContact(site),
-            toContact(data.wallData())
+            toContact(UwallTangential)
         );
 
     if (!g.touching())

@@ -12,8 +12,9 @@ Description
     coefficient set (mu_s,p-w, mu_r,p-w, W_p-w, restitution) and the wall's
     elastic constants, evaluated by the pure kernel
     contactLaw::greenSandContact against each wall site that PairCollision
-    finds within a particle radius. The wall moves with the carrier-phase
-    velocity U on its patch (a moving wall is a U boundary condition). The
+    finds within a particle radius. The wall moves with the tangential part
+    of the carrier-phase velocity U on its patch (a moving wall is a U
+    boundary condition; the normal part is air through a porous wall). The
     tangential overlap is kept in the parcel's wall collision records.
 
     Sharp sites (edges, corners) get no cohesion, as in OpenFOAM's

@@ -1,0 +1,80 @@
+#!/usr/bin/env python3
+"""Bad input of the coupled solver stops the run with an error naming the
+file and the entry (run/verification/ventedBox, each edit on a fresh clone):
+vent settings (an unknown group in openGroups, a negative or out-of-range
+resistance, a group matching no patch, a vent patch in no group, an unknown
+retention), the shot's tables (not increasing in time, a negative value, a
+mass flow the lattice cannot carry), the pressure-driven shot's patch and the
+air's alphacMin.
+"""
+
+import os
+import verification as V
+
+VENTS = 'constant/ventSettings'
+INJ = 'subModels/injectionModels/shot/'
+
+
+def expect_error(label, edits, must_contain, removals=()):
+    case = V.clone('ventedBox', 'ventBadInput-' + label.replace(' ', '-'))
+    for dict_file, entry, value in edits:
+        V.set_entry(case, dict_file, entry, value)
+    for path in removals:
+        os.remove(os.path.join(case, path))
+    log = V.run(case, expect_failure=True)
+    fatal = 'FOAM FATAL' in log
+    missing = [s for s in must_contain if s not in log]
+    V.require('%s: stops with an error' % label, fatal)
+    V.require('%s: error names %s' % (label, ', '.join(must_contain)),
+              fatal and not missing, 'missing %s' % missing if missing
+              else '')
+
+
+def main():
+    V.header('Bad input of the coupled solver')
+    expect_error('unknown vent group', [(VENTS, 'openGroups', '(roof wall)')],
+                 ['openGroups', 'wall', 'ventSettings'])
+    expect_error('negative resistance',
+                 [(VENTS, 'groups/roof/resistance',
+                   '{ type coefficients; linear -5; quadratic 1; }')],
+                 ['linear', 'negative', 'ventSettings'])
+    expect_error('open area above 1',
+                 [(VENTS, 'groups/floor/resistance/openAreaFraction', 1.5)],
+                 ['openAreaFraction', 'ventSettings'])
+    expect_error('unknown resistance type',
+                 [(VENTS, 'groups/floor/resistance/type', 'screen')],
+                 ['resistance type screen', 'ventSettings'])
+    expect_error('group without patches',
+                 [(VENTS, 'groups/floor/patches', '(floorVents)')],
+                 ['floorVents', 'ventSettings'])
+    expect_error('vent patch in no group',
+                 [(VENTS, 'groups/floor/patches', '(roofVents)'),
+                  (VENTS, 'groups/roof/patches', '(shotSlot)')],
+                 ['floorVent', 'no vent group', 'ventSettings'])
+    expect_error('unknown retention', [(VENTS, 'retention', 'absorb')],
+                 ['retention', 'absorb', 'ventSettings'])
+    expect_error('table not increasing',
+                 [(V.CLOUD, INJ + 'speed', 'table ((0 3) (0.05 3) (0.04 3))')],
+                 ['speed', 'not increasing', 'sandCloudProperties'])
+    expect_error('negative mass flow',
+                 [(V.CLOUD, INJ + 'massFlowRate',
+                   'table ((0 0.1) (0.05 -0.1))')],
+                 ['massFlowRate', 'negative', 'sandCloudProperties'])
+    expect_error('mass flow above the lattice',
+                 [(V.CLOUD, INJ + 'massFlowRate', 'table ((0 1) (0.05 1))')],
+                 ['massFlowRate', 'exceeds', 'sandCloudProperties'])
+    expect_error('pressure-driven unknown patch',
+                 [(V.CLOUD, INJ + 'mode', 'pressureDriven'),
+                  (V.CLOUD, INJ + 'patch', 'slot'),
+                  (V.CLOUD, INJ + 'sandVolumeFraction', 0.3)],
+                 ['patch slot', 'sandCloudProperties'])
+    expect_error('alphacMin above 1',
+                 [('constant/transportProperties', 'alphacMin', 1.2)],
+                 ['alphacMin', 'transportProperties'])
+    expect_error('missing ventSettings', [], ['ventSettings'],
+                 removals=[VENTS])
+    V.finish()
+
+
+if __name__ == '__main__':
+    main()
