@@ -20,6 +20,8 @@ serial against two ranks, the pressure-driven inlet and vent clogging.
   with every vent closed no air and no sand enters.
 - Clogging on: sand retained on a vent lowers its open fraction, so the
   chamber pressure during the shot is higher than with clogging off.
+- Retention rebound: sand reaching a vent is reflected and counted, none is
+  retained, and none passes the vent.
 """
 
 import math
@@ -140,6 +142,22 @@ def main():
                                                                    SHOT)
     V.require('clogging raises the chamber pressure (25-50 ms)',
               p_on > 1.01*p_off, '%.4g Pa > %.4g Pa' % (p_on, p_off))
+
+    V.header('Vent retention: rebound')
+    bounce = V.clone('ventedBox', 'coupledShot-rebound')
+    V.set_entry(bounce, 'constant/ventSettings', 'retention', 'rebound')
+    V.set_entry(bounce, 'constant/ventSettings', 'reboundCoeffs',
+                '{ e 0.3; mu 0.3; }')
+    log = V.run(bounce)
+    last = mass_rows(bounce)[-1]
+    hits = int(log.split('Vent group floor: parcels rebounded = ')[-1]
+               .split(',')[0])
+    V.check('rebound: sand retained [kg]', last['retained'], 0, abs_tol=0)
+    V.check('rebound: sand escaped [kg]', last['escaped'], 0, abs_tol=0)
+    V.require('rebound: hits on the floor vent counted', hits > 0,
+              '%d hits' % hits)
+    V.check('rebound: sand in the box = injected [kg]', last['inDomain'],
+            last['injected'], abs_tol=1e-12)
     V.finish()
 
 
