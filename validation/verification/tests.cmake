@@ -14,3 +14,9 @@ foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
     set_tests_properties(verification.${check} PROPERTIES
         LABELS verification TIMEOUT 1200)
 endforeach()
+
+# The long checks first, so that ctest -j2 runs them side by side
+set_tests_properties(verification.fluidisedBed PROPERTIES COST 300)
+set_tests_properties(verification.settlingBed PROPERTIES COST 200)
+set_tests_properties(verification.coupledShot PROPERTIES COST 100)
+set_tests_properties(verification.parallel PROPERTIES COST 50)

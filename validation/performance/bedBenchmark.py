@@ -1,0 +1,405 @@
+#!/usr/bin/env python3
+"""DEM throughput benchmark: the same dense bed in sandShotFoam (green-sand
+law), in OpenFOAM's stock pairSpringSliderDashpot (through sandShotFoam:
+same cloud, same solver, only the pair and wall models differ) and in
+LIGGGHTS (Debian package, the closest equivalent law), serial and on MPI
+ranks, alternating the codes run after run.
+
+The bed: N spheres of 2 mm (2500 kg/m^3, E 5 MPa, nu 0.3) on a simple cubic
+lattice of 0.9999 d spacing in a box with walls, under gravity: a dense bed
+at rest in contact from the first step (coordination number 6 inside, less
+at the walls), with cohesion and rolling resistance on. It is a benchmark
+bed, not a random packing: settling 1e5 spheres first would take longer
+than the benchmark.
+
+Laws (where they differ):
+- sandShotFoam: greenSandPair/greenSandWall: Hertz-Mindlin with damping
+  from e = 0.3, Coulomb mu_s 0.6, constant JKR cohesion 1.5 pi R W
+  (W 0.05 J/m^2), constant-torque rolling mu_r 0.3;
+- LIGGGHTS 3.8: hertz, tangential history, cohesion sjkr (force = k A_contact,
+  k = 5e4 J/m^3, a different cohesion law), rolling_friction cdt (0.3),
+  same E, nu, e, mu;
+- OpenFOAM stock: pairSpringSliderDashpot (Hertz-like spring, slider,
+  dashpot; no rolling resistance, no cohesion), wallSpringSliderDashpot.
+Time step 2.4e-5 s (0.2 Rayleigh times) for all; one collision sub-step a
+time step in OpenFOAM.
+
+Reported per code, size and rank count (median of the repeats):
+particle-timesteps per second (from the solver's own timer, start-up and
+the first steps excluded), wall time per step, peak memory (largest
+process), mean coordination number and kinetic energy at the end (the
+same physics check: a fast wrong answer shows), and the ratio to LIGGGHTS.
+
+Usage: bedBenchmark.py [--sizes 10000,40000,100000] [--ranks 1,2]
+                       [--repeats 3] [--steps 200] [--codes ...]
+Writes validation/performance/results-<date>.md and prints the table.
+"""
+
+import argparse
+import datetime
+import math
+import os
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.abspath(os.path.join(HERE, '..', '..'))
+BUILD = os.path.join(ROOT, 'validation', 'build', 'performance')
+
+D = 2e-3
+SPACING = 0.9999*D
+DT = 2.4e-5
+ENV = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT='1',
+           OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
+
+
+def lattice(n):
+    """nx, ny, nz of a bed of about n spheres, nz = nx*0.8 (a flat bed)."""
+    nx = max(2, round((n/0.8)**(1/3)))
+    nz = max(2, round(n/(nx*nx)))
+    return nx, nx, nz
+
+
+def sh(cmd, cwd, log=None):
+    proc = subprocess.run(['/usr/bin/time', '-v'] + cmd, cwd=cwd, env=ENV,
+                          text=True, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT)
+    if log:
+        with open(os.path.join(cwd, log), 'w') as f:
+            f.write(proc.stdout)
+    if proc.returncode != 0:
+        print(proc.stdout[-3000:])
+        raise SystemExit('%s failed in %s' % (' '.join(cmd), cwd))
+    rss = re.findall(r'Maximum resident set size \(kbytes\): (\d+)',
+                     proc.stdout)
+    return proc.stdout, (int(rss[-1])/1024 if rss else float('nan'))
+
+
+FOAM_HEADER = '''FoamFile
+{
+    version 2.0; format ascii; class %s; object %s;
+}
+'''
+
+GREEN = '''
+        pairModel greenSandPair;
+        greenSandPairCoeffs
+        {
+            restitution 0.3; staticFriction 0.6; rollingResistance 0.3;
+            cohesionEnergy 0.05; nSubCycles 1;
+        }
+        wallModel greenSandWall;
+        greenSandWallCoeffs
+        {
+            youngsModulus 5e6; poissonsRatio 0.3; restitution 0.3;
+            staticFriction 0.6; rollingResistance 0.3; cohesionEnergy 0;
+        }
+'''
+
+STOCK = '''
+        pairModel pairSpringSliderDashpot;
+        pairSpringSliderDashpotCoeffs
+        {
+            useEquivalentSize no; alpha 0.12; b 1.5; mu 0.6;
+            cohesionEnergyDensity 0; collisionResolutionSteps 12;
+        }
+        wallModel wallSpringSliderDashpot;
+        wallSpringSliderDashpotCoeffs
+        {
+            useEquivalentSize no; collisionResolutionSteps 12;
+            youngsModulus 5e6; poissonsRatio 0.3; alpha 0.12; b 1.5;
+            mu 0.6; cohesionEnergyDensity 0;
+        }
+'''
+
+
+def foam_case(path, n, steps, law, ranks):
+    nx, ny, nz = lattice(n)
+    L, W, H = nx*SPACING, ny*SPACING, nz*SPACING + 2*D
+    cells = [max(1, int(L/(2*D))), max(1, int(W/(2*D))),
+             max(1, int(H/(2*D)))]
+    for sub in ('0', 'constant', 'system'):
+        os.makedirs(os.path.join(path, sub), exist_ok=True)
+    w = lambda name, text: open(os.path.join(path, name), 'w').write(text)
+    w('system/blockMeshDict', FOAM_HEADER % ('dictionary', 'blockMeshDict') + '''
+vertices ((0 0 0) (%(L)r 0 0) (%(L)r %(W)r 0) (0 %(W)r 0)
+          (0 0 %(H)r) (%(L)r 0 %(H)r) (%(L)r %(W)r %(H)r) (0 %(W)r %(H)r));
+blocks (hex (0 1 2 3 4 5 6 7) (%(c0)d %(c1)d %(c2)d) simpleGrading (1 1 1));
+boundary (walls { type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4)
+          (3 7 6 2) (0 3 2 1) (4 5 6 7)); });
+''' % dict(L=L, W=W, H=H, c0=cells[0], c1=cells[1], c2=cells[2]))
+    w('system/controlDict', FOAM_HEADER % ('dictionary', 'controlDict') + '''
+application sandShotFoam; startFrom startTime; startTime 0; stopAt endTime;
+endTime %r; deltaT %r; writeControl timeStep; writeInterval %d;
+purgeWrite 0; writeFormat binary; writePrecision 10; timeFormat general;
+timePrecision 8; runTimeModifiable false;
+''' % (steps*DT, DT, steps + 1))
+    w('system/fvSchemes', FOAM_HEADER % ('dictionary', 'fvSchemes') + '''
+ddtSchemes { default Euler; } gradSchemes { default Gauss linear; }
+divSchemes { default none; } laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; } snGradSchemes { default corrected; }
+''')
+    w('system/fvSolution', FOAM_HEADER % ('dictionary', 'fvSolution') + '\n')
+    w('system/decomposeParDict', FOAM_HEADER % ('dictionary',
+      'decomposeParDict') + '''
+numberOfSubdomains %d; method simple; coeffs { n (%d 1 1); }
+''' % (ranks, ranks))
+    w('constant/g', FOAM_HEADER % ('uniformDimensionedVectorField', 'g') +
+      'dimensions [0 1 -2 0 0 0 0]; value (0 0 -9.81);\n')
+    w('constant/transportProperties', FOAM_HEADER % ('dictionary',
+      'transportProperties') + 'rhoInf 1.2; nu 1.5e-5;\n')
+    w('0/U', FOAM_HEADER % ('volVectorField', 'U') + '''
+dimensions [0 1 -1 0 0 0 0]; internalField uniform (0 0 0);
+boundaryField { walls { type noSlip; } }
+''')
+    with open(os.path.join(path, 'constant/bedPositions'), 'w') as f:
+        f.write(FOAM_HEADER % ('vectorField', 'bedPositions'))
+        f.write('%d\n(\n' % (nx*ny*nz))
+        for k in range(nz):
+            for j in range(ny):
+                for i in range(nx):
+                    f.write('(%.9g %.9g %.9g)\n' % ((i + 0.5)*SPACING,
+                            (j + 0.5)*SPACING, (k + 0.5)*SPACING))
+        f.write(')\n')
+    w('constant/sandCloudProperties', FOAM_HEADER % ('dictionary',
+      'sandCloudProperties') + '''
+solution { active true; coupled false; transient yes;
+  cellValueSourceCorrection off;
+  interpolationSchemes { rho cell; U cell; mu cell; }
+  integrationSchemes { U Euler; } }
+constantProperties { rho0 2500; youngsModulus 5e6; poissonsRatio 0.3; }
+subModels
+{
+    particleForces { gravity; }
+    injectionModels
+    {
+        bed
+        {
+            type manualInjection; massTotal 0; parcelBasisType fixed;
+            nParticle 1; SOI 0; positionsFile "bedPositions"; U0 (0 0 0);
+            sizeDistribution { type fixedValue;
+                               fixedValueDistribution { value %r; } }
+        }
+    }
+    dispersionModel none;
+    patchInteractionModel standardWallInteraction;
+    standardWallInteractionCoeffs { type rebound; }
+    surfaceFilmModel none;
+    stochasticCollisionModel none;
+    collisionModel pairCollision;
+    pairCollisionCoeffs
+    {
+        maxInteractionDistance %r;
+        writeReferredParticleCloud no;
+%s
+    }
+}
+cloudFunctions
+{
+    final { type particleHistory; interval %d; maxParticles %d; }
+}
+''' % (D, D, GREEN if law == 'green' else STOCK, steps, nx*ny*nz + 10))
+    return nx*ny*nz
+
+
+def run_foam(path, ranks):
+    for cmd in (['blockMesh'],) + ((['decomposePar', '-force'],)
+                                   if ranks > 1 else ()):
+        sh(cmd, path, 'log.' + cmd[0])
+    cmd = ['sandShotFoam'] if ranks == 1 else [
+        'mpirun', '--oversubscribe', '-np', str(ranks), 'sandShotFoam',
+        '-parallel']
+    out, rss = sh(cmd, path, 'log.sandShotFoam')
+    times = [float(x) for x in re.findall(r'ExecutionTime = ([0-9.e+-]+) s',
+                                          out)]
+    skip = min(10, len(times) - 2)
+    steps = len(times) - 1 - skip
+    seconds = times[-1] - times[skip]
+    ke = float(re.findall(r'Linear kinetic energy\s+= ([0-9.e+-]+)',
+                          out)[-1])
+    ke += float(re.findall(r'Rotational kinetic energy\s+= ([0-9.e+-]+)',
+                           out)[-1])
+    return steps, seconds, rss, ke, foam_coordination(path)
+
+
+def foam_coordination(path):
+    """Mean particle-particle contacts a particle at the last step."""
+    import glob
+    files = glob.glob(os.path.join(path, 'postProcessing', 'lagrangian',
+                                   '*', '*', '*', 'particleHistory.dat'))
+    rows = {}
+    last = -1
+    for name in files:
+        for line in open(name):
+            if line.startswith('#'):
+                continue
+            v = line.split()
+            t = float(v[0])
+            if t > last + 1e-12:
+                rows, last = {}, t
+            if abs(t - last) < 1e-12:
+                rows[(v[1], v[2])] = (float(v[4]), float(v[5]), float(v[6]),
+                                      float(v[3]))
+    return coordination(list(rows.values()))
+
+
+def coordination(points):
+    if not points:
+        return float('nan')
+    grid = {}
+    for i, (x, y, z, d) in enumerate(points):
+        grid.setdefault((int(x/D), int(y/D), int(z/D)), []).append(i)
+    contacts = 0
+    for i, (x, y, z, d) in enumerate(points):
+        cx, cy, cz = int(x/D), int(y/D), int(z/D)
+        for a in (-1, 0, 1):
+            for b in (-1, 0, 1):
+                for c in (-1, 0, 1):
+                    for j in grid.get((cx + a, cy + b, cz + c), ()):
+                        if j <= i:
+                            continue
+                        X, Y, Z, dj = points[j]
+                        if (x - X)**2 + (y - Y)**2 + (z - Z)**2 \
+                                < (0.5*(d + dj))**2:
+                            contacts += 1
+    return 2*contacts/len(points)
+
+
+def liggghts_case(path, n, steps):
+    nx, ny, nz = lattice(n)
+    L, W, H = nx*SPACING, ny*SPACING, nz*SPACING + 2*D
+    os.makedirs(path, exist_ok=True)
+    walls = ''.join(
+        'fix w%d all wall/gran model hertz tangential history '
+        'rolling_friction cdt primitive type 1 %s %r\n' % (i, p, v)
+        for i, (p, v) in enumerate([('xplane', 0.0), ('xplane', L),
+                                    ('yplane', 0.0), ('yplane', W),
+                                    ('zplane', 0.0), ('zplane', H)]))
+    text = '''atom_style granular
+atom_modify map array
+boundary f f f
+newton off
+communicate single vel yes
+units si
+region box block 0 %(L)r 0 %(W)r 0 %(H)r units box
+create_box 1 box
+neighbor %(skin)r bin
+neigh_modify delay 0
+fix m1 all property/global youngsModulus peratomtype 5e6
+fix m2 all property/global poissonsRatio peratomtype 0.3
+fix m3 all property/global coefficientRestitution peratomtypepair 1 0.3
+fix m4 all property/global coefficientFriction peratomtypepair 1 0.6
+fix m5 all property/global coefficientRollingFriction peratomtypepair 1 0.3
+fix m6 all property/global cohesionEnergyDensity peratomtypepair 1 5e4
+pair_style gran model hertz tangential history cohesion sjkr rolling_friction cdt
+pair_coeff * *
+timestep %(dt)r
+%(walls)sfix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+lattice sc %(s)r origin 0.5 0.5 0.5
+region bed block 0 %(Lb)r 0 %(Wb)r 0 %(Hb)r units box
+create_atoms 1 region bed
+set group all density 2500 diameter %(d)r
+fix integr all nve/sphere
+compute rke all erotate/sphere
+compute cn all contact/atom
+compute cnave all reduce ave c_cn
+thermo_style custom step atoms ke c_rke c_cnave cpu
+thermo %(steps)d
+run %(steps)d
+''' % dict(L=L, W=W, H=H, skin=0.1*D, dt=DT, walls=walls, s=SPACING,
+           Lb=nx*SPACING, Wb=ny*SPACING, Hb=nz*SPACING, d=D, steps=steps)
+    open(os.path.join(path, 'in.bed'), 'w').write(text)
+    return nx*ny*nz
+
+
+def run_liggghts(path, ranks):
+    cmd = ['liggghts', '-in', 'in.bed', '-log', 'log.liggghts']
+    if ranks > 1:
+        cmd = ['mpirun', '--oversubscribe', '-np', str(ranks)] + cmd
+    out, rss = sh(cmd, path)
+    loop = re.findall(r'Loop time of ([0-9.e+-]+) on \d+ procs for (\d+) '
+                      r'steps with (\d+) atoms', out)[-1]
+    thermo = re.findall(r'^\s+(\d+)\s+(\d+)\s+([0-9.e+-]+)\s+([0-9.e+-]+)'
+                        r'\s+([0-9.e+-]+)\s+([0-9.e+-]+)\s*$', out, re.M)[-1]
+    ke = float(thermo[2]) + float(thermo[3])
+    return int(loop[1]), float(loop[0]), rss, ke, float(thermo[4])
+
+
+def ensure_liggghts():
+    if shutil.which('liggghts'):
+        return
+    print('Installing LIGGGHTS (Debian package liggghts) ...')
+    sudo = [] if os.geteuid() == 0 else ['sudo']
+    subprocess.run(sudo + ['apt-get', 'install', '-y', 'liggghts'],
+                   check=True, stdout=subprocess.DEVNULL)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--sizes', default='10000,40000,100000')
+    ap.add_argument('--ranks', default='1,2')
+    ap.add_argument('--repeats', type=int, default=3)
+    ap.add_argument('--steps', type=int, default=200)
+    ap.add_argument('--codes', default='green,stock,liggghts')
+    args = ap.parse_args()
+    ensure_liggghts()
+    if not os.environ.get('SANDSHOT_DIR'):
+        raise SystemExit('Source etc/bashrc first (the OpenFOAM environment)')
+    sizes = [int(float(s)) for s in args.sizes.split(',')]
+    ranks = [int(r) for r in args.ranks.split(',')]
+    codes = args.codes.split(',')
+    results = {}
+    for n in sizes:
+        for np_ in ranks:
+            for rep in range(args.repeats):
+                for code in codes:       # alternate the codes run by run
+                    path = os.path.join(BUILD, '%s-%d-np%d' % (code, n, np_))
+                    if os.path.exists(path):
+                        shutil.rmtree(path)
+                    if code == 'liggghts':
+                        count = liggghts_case(path, n, args.steps)
+                        r = run_liggghts(path, np_)
+                    else:
+                        count = foam_case(path, n, args.steps, code, np_)
+                        r = run_foam(path, np_)
+                    steps, seconds, rss, ke, cn = r
+                    rate = count*steps/seconds
+                    results.setdefault((code, n, np_), []).append(
+                        (rate, seconds/steps, rss, ke, cn, count))
+                    print('%-8s N=%-7d ranks=%d run %d: %.3g particle-steps/s,'
+                          ' %.3g s/step, %.0f MB, KE %.3g J, CN %.2f'
+                          % (code, count, np_, rep + 1, rate, seconds/steps,
+                             rss, ke, cn), flush=True)
+    names = {'green': 'sandShotFoam greenSandPair',
+             'stock': 'OpenFOAM pairSpringSliderDashpot',
+             'liggghts': 'LIGGGHTS 3.8'}
+    lines = ['| code | N | ranks | particle-steps/s | s/step | peak MB/rank |'
+             ' MB per 1000 particles | KE end [J] | CN end | vs LIGGGHTS |',
+             '|---|---|---|---|---|---|---|---|---|---|']
+    for (code, n, np_), runs in sorted(results.items(),
+                                       key=lambda kv: (kv[0][1], kv[0][2],
+                                                       kv[0][0])):
+        med = lambda k: statistics.median(r[k] for r in runs)
+        ref = results.get(('liggghts', n, np_))
+        ratio = (med(0)/statistics.median(r[0] for r in ref)) if ref \
+            else float('nan')
+        count = runs[0][5]
+        lines.append('| %s | %d | %d | %.3g | %.3g | %.0f | %.2f | %.3g | '
+                     '%.2f | %.3f |' % (names[code], count, np_, med(0),
+                                        med(1), med(2),
+                                        1000*med(2)*np_/count, med(3),
+                                        med(4), ratio))
+    table = '\n'.join(lines)
+    stamp = datetime.date.today().isoformat()
+    out = os.path.join(HERE, 'results-%s.md' % stamp)
+    with open(out, 'w') as f:
+        f.write('# Bed benchmark, %s (%d steps, median of %d runs)\n\n%s\n'
+                % (stamp, args.steps, args.repeats, table))
+    print('\n' + table + '\n\nwritten to %s' % out)
+
+
+if __name__ == '__main__':
+    main()
