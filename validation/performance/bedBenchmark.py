@@ -32,7 +32,8 @@ same physics check: a fast wrong answer shows), and the ratio to LIGGGHTS.
 
 Usage: bedBenchmark.py [--sizes 10000,40000,100000] [--ranks 1,2]
                        [--repeats 3] [--steps 200] [--codes ...]
-Writes validation/performance/results-<date>.md and prints the table.
+Writes validation/build/performance/results-<date>.md and prints the table
+(copy it into validation/performance/README.md).
 """
 
 import argparse
@@ -394,7 +395,7 @@ def main():
                                         med(4), ratio))
     table = '\n'.join(lines)
     stamp = datetime.date.today().isoformat()
-    out = os.path.join(HERE, 'results-%s.md' % stamp)
+    out = os.path.join(BUILD, 'results-%s.md' % stamp)
     with open(out, 'w') as f:
         f.write('# Bed benchmark, %s (%d steps, median of %d runs)\n\n%s\n'
                 % (stamp, args.steps, args.repeats, table))

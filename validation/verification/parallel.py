@@ -11,8 +11,6 @@ relative (forces are summed in another order on two ranks, so round-off
 may differ).
 """
 
-import os
-import subprocess
 import verification as V
 from settlingBed import log_series
 
@@ -26,18 +24,8 @@ def main():
     V.set_entry(parallel, 'system/controlDict', 'writeInterval', 500)
     s = log_series(V.run(serial))
 
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT='1',
-               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
-    for cmd in (['blockMesh'], ['./makeBedPositions'], ['decomposePar'],
-                ['mpirun', '--oversubscribe', '-np', '2', 'sandShotFoam',
-                 '-parallel']):
-        proc = subprocess.run(cmd, cwd=parallel, env=env, text=True,
-                              stdout=subprocess.PIPE,
-                              stderr=subprocess.STDOUT)
-        if proc.returncode != 0:
-            print(proc.stdout[-3000:])
-            raise SystemExit('%s failed' % ' '.join(cmd))
-    p = log_series(proc.stdout)
+    p = log_series(V.run_parallel(
+        parallel, setup=(['blockMesh'], ['./makeBedPositions'])))
 
     V.header('Settling bed, 40 ms: serial against 2 ranks')
     V.check('steps', len(p), len(s), 0)

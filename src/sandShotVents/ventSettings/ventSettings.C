@@ -283,6 +283,24 @@ Foam::ventSettings::ventSettings(const fvMesh& mesh)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::ventSettings::requireVent
+(
+    const label patchi,
+    const word& fieldName,
+    const word& conditionType
+) const
+{
+    if (patchGroup_[patchi] < 0)
+    {
+        FatalErrorInFunction
+            << "Patch " << mesh_.boundaryMesh()[patchi].name()
+            << " of field " << fieldName << " is of type " << conditionType
+            << " but belongs to no vent group in " << dict_.name()
+            << exit(FatalError);
+    }
+}
+
+
 Foam::scalar Foam::ventSettings::resistance
 (
     const label patchi,

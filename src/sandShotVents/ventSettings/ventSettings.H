@@ -193,6 +193,15 @@ public:
             return patchGroup_[patchi];
         }
 
+        //- Stop with an error unless patch patchi is in a vent group
+        //  (called by the vent boundary conditions of field fieldName)
+        void requireVent
+        (
+            const label patchi,
+            const word& fieldName,
+            const word& conditionType
+        ) const;
+
         //- Is patch patchi an open vent?
         bool isOpen(const label patchi) const
         {

@@ -178,14 +178,7 @@ void Foam::ventPressureFvPatchScalarField::updateCoeffs()
     const ventSettings& vents = ventSettings::New(mesh);
     const label patchi = patch().index();
 
-    if (vents.groupOfPatch(patchi) < 0)
-    {
-        FatalErrorInFunction
-            << "Patch " << patch().name() << " of field "
-            << internalField().name() << " is of type " << typeName
-            << " but belongs to no vent group in "
-            << vents.dict().name() << exit(FatalError);
-    }
+    vents.requireVent(patch().index(), internalField().name(), typeName);
 
     const scalarField& magSf = patch().magSf();
 

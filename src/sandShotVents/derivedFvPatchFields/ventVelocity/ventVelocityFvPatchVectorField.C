@@ -95,14 +95,7 @@ void Foam::ventVelocityFvPatchVectorField::updateCoeffs()
     const fvMesh& mesh = patch().boundaryMesh().mesh();
     const ventSettings& vents = ventSettings::New(mesh);
 
-    if (vents.groupOfPatch(patch().index()) < 0)
-    {
-        FatalErrorInFunction
-            << "Patch " << patch().name() << " of field "
-            << internalField().name() << " is of type " << typeName
-            << " but belongs to no vent group in "
-            << vents.dict().name() << exit(FatalError);
-    }
+    vents.requireVent(patch().index(), internalField().name(), typeName);
 
     if (!vents.isOpen(patch().index()))
     {
