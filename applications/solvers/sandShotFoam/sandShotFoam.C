@@ -47,7 +47,8 @@ int main(int argc, char *argv[])
     argList::addNote
     (
         "Sand shot of green-sand moulding machines:"
-        " DEM with the green-sand contact law"
+        " DEM with the green-sand contact law, coupled to the air"
+        " that escapes through the vents"
     );
     argList::addOption
     (

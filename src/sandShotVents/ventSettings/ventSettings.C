@@ -209,7 +209,12 @@ Foam::ventSettings::ventSettings(const fvMesh& mesh)
         DynamicList<label> ids;
         for (const wordRe& name : patchNames)
         {
-            ids.append(patches.indices(keyType(name, name.isPattern())));
+            const keyType key
+            (
+                name,
+                name.isPattern() ? keyType::REGEX : keyType::LITERAL
+            );
+            ids.append(patches.indices(key));
         }
         group.patchIDs = labelHashSet(ids).sortedToc();
         if (group.patchIDs.empty())
