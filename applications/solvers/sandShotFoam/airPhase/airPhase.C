@@ -27,7 +27,8 @@ Foam::scalar Foam::airPhase::readNonNegative
 
 Foam::tmp<Foam::volScalarField> Foam::airPhase::theta
 (
-    const basicKinematicCollidingCloud& cloud
+    const basicKinematicCollidingCloud& cloud,
+    const bool injectedOnly
 ) const
 {
     tmp<volScalarField> tTheta
@@ -49,7 +50,18 @@ Foam::tmp<Foam::volScalarField> Foam::airPhase::theta
         )
     );
     volScalarField& theta = tTheta.ref();
-    theta.primitiveFieldRef() = cloud.theta()().primitiveField();
+
+    for (const auto& p : cloud)
+    {
+        const bool injected =
+            p.origProc() == Pstream::myProcNo() && p.origId() >= firstNewId_;
+
+        if (!injectedOnly || injected)
+        {
+            theta[p.cell()] += p.nParticle()*p.volume();
+        }
+    }
+    theta.primitiveFieldRef() /= mesh_.V();
     theta.correctBoundaryConditions();
 
     if (thetaSmoothingLength_ > 0)
@@ -128,6 +140,7 @@ Foam::airPhase::airPhase(fvMesh& mesh)
     alphacMin_(readNonNegative("alphacMin", 0.36)),
     thetaSmoothingLength_(readNonNegative("thetaSmoothingLength", 0)),
     coupled_(false),
+    firstNewId_(0),
     pRefCell_(0),
     pRefValue_(0)
 {
@@ -250,8 +263,23 @@ void Foam::airPhase::couple(const bool coupled)
 void Foam::airPhase::correctAlphac(const basicKinematicCollidingCloud& cloud)
 {
     volScalarField& alphac = alphac_();
+
+    // Keep the old time level from the first call on, so that it holds the
+    // previous step's values (not a copy of the new ones) in every step
+    alphac.oldTime();
+
     alphac = max(1 - theta(cloud), alphacMin_);
     alphac.correctBoundaryConditions();
+
+    // Sand injected in this step entered through the inlet with its own
+    // volume: count it as present at the old time as well
+    if (coupled_ && mesh_.time().timeIndex() > mesh_.time().startTimeIndex())
+    {
+        volScalarField& alphac0 = alphac.oldTime();
+        alphac0 = max(alphac0 - theta(cloud, true), alphacMin_);
+        alphac0.correctBoundaryConditions();
+    }
+    firstNewId_ = particle::particleCount_;
 
     if (coupled_)
     {

@@ -17,6 +17,11 @@ Description
     particle over ~l; Sun & Xiao, Int. J. Multiphase Flow 72 (2015) 233)
     so that cells near the particle size still give a usable field.
 
+    Sand injected during a time step came in through the inlet: it is
+    added to the old-time alpha_c too, so that it does not displace the
+    chamber's air a second time (a layer of clusters appearing at once
+    would otherwise send a pressure spike through the chamber each time).
+
     With the cloud's "coupled false" the air is not solved: it stays as
     read (at rest for the DEM-only sand shot) and the particles feel it
     one way; the fields p, phi and the turbulence model are then not read.
@@ -88,6 +93,10 @@ class airPhase
 
         bool coupled_;
 
+        //- First particle ID of this step's injections (particle IDs
+        //  count up on each processor)
+        label firstNewId_;
+
         // Coupled air flow (created by couple())
 
             autoPtr<pimpleControl> pimple_;
@@ -106,8 +115,13 @@ class airPhase
         //- Non-negative entry of transportProperties, FatalIOError otherwise
         scalar readNonNegative(const word& key, const scalar deflt) const;
 
-        //- Particle volume fraction of the cloud, smoothed
-        tmp<volScalarField> theta(const basicKinematicCollidingCloud&) const;
+        //- Particle volume fraction of the cloud, smoothed; with
+        //  injectedOnly, of the sand injected during this time step only
+        tmp<volScalarField> theta
+        (
+            const basicKinematicCollidingCloud& cloud,
+            const bool injectedOnly = false
+        ) const;
 
 
 public:
