@@ -25,6 +25,7 @@ the minimum fluidisation speed is where that fit reaches W/A.
 """
 
 import math
+import os
 import verification as V
 
 RHO_F, NU, G = 1.2, 1.5e-5, 9.81
@@ -72,6 +73,21 @@ def main():
 
     V.check('largest dp/(W/A) during the ramp', max(dp for _, dp in data)/weight,
             1.0, rel_tol=0.05)
+
+    ramp = [(u, dp) for u, dp in data if u > 0]
+    top = max(u for u, _ in ramp)
+    V.plot(os.path.join(case, 'fluidisation.png'),
+           'Fluidised bed: pressure drop against superficial air speed',
+           'superficial air speed [m/s]', 'bed pressure drop [Pa]',
+           [('sandShotFoam', ramp, 'points'),
+            ('Ergun-form fit, fixed bed', [(k*top/50, a*(k*top/50)
+                                            + b*(k*top/50)**2)
+                                           for k in range(51)
+                                           if a*(k*top/50) + b*(k*top/50)**2
+                                           < 1.2*weight], 'lines'),
+            ('bed weight W/A', [(0, weight), (top, weight)], 'lines'),
+            ('Wen-Yu U_mf', [(u_wen_yu, 0), (u_wen_yu, 1.2*weight)],
+             'lines')])
     V.finish()
 
 

@@ -20,6 +20,7 @@ Five speeds from 0.05 to 1 m/s (particle Reynolds number 3 to 67: viscous to
 inertial Ergun regime).
 """
 
+import os
 import verification as V
 
 RHO, NU, D, L = 1.2, 1.5e-5, 1e-3, 0.03
@@ -39,6 +40,7 @@ def cell(i, j, k):
 
 def main():
     V.header('Packed bed against the Ergun equation')
+    measured = []
     for u in (0.05, 0.1, 0.2, 0.5, 1.0):
         case = V.clone('packedBed', 'packedBed-%g' % u)
         for entry in ('boundaryField/inlet/value', 'internalField'):
@@ -54,11 +56,19 @@ def main():
                 rel_tol=1e-6)
         V.check('  bed pressure drop [Pa], Re_p = %.3g' % (u*D/NU), dp,
                 ergun_gradient(u, e)*L, rel_tol=0.10)
+        measured.append((u, dp))
         p = V.internal_field(case, '0.01', 'p')
         j1, j2 = 15, 24                          # y = 15.5 and 24.5 mm
         grad = RHO*(p[cell(2, j1, 2)] - p[cell(2, j2, 2)])/((j2 - j1)*DY)
         V.check('  pressure gradient inside the bed [Pa/m]', grad,
                 ergun_gradient(u, e), rel_tol=0.01)
+    V.plot(os.path.join(V.BUILD, 'packedBed.png'),
+           'Fixed bed of 1 mm spheres: pressure drop against Ergun',
+           'superficial air speed [m/s]', 'bed pressure drop [Pa]',
+           [('sandShotFoam', measured, 'points'),
+            ('Ergun, porosity %.3f' % e,
+             [(k/50, ergun_gradient(k/50, e)*L) for k in range(51)],
+             'lines')])
     V.finish()
 
 

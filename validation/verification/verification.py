@@ -268,3 +268,27 @@ def run_parallel(case, setup=(['blockMesh'],), np=2):
             print(proc.stdout[-3000:])
             raise SystemExit('%s failed' % ' '.join(cmd))
     return proc.stdout
+
+
+def plot(png, title, xlabel, ylabel, curves):
+    """A PNG line plot with gnuplot when it is installed (Debian
+    gnuplot-nox); curves: [(label, [(x, y), ...], style)], style 'points'
+    or 'lines'. Returns the PNG path, or None without gnuplot."""
+    if not shutil.which('gnuplot'):
+        return None
+    folder = os.path.dirname(png)
+    plots = []
+    for i, (label, points, style) in enumerate(curves):
+        data = os.path.join(folder, '%s.curve%d.dat'
+                            % (os.path.basename(png), i))
+        with open(data, 'w') as f:
+            f.writelines('%.10g %.10g\n' % xy for xy in points)
+        plots.append("'%s' using 1:2 with %s lw 2 title '%s'"
+                     % (data, style, label))
+    script = ("set terminal pngcairo size 900,600 noenhanced\n"
+              "set output '%s'\nset title '%s'\nset xlabel '%s'\n"
+              "set ylabel '%s'\nset grid\nset key left top\nplot %s\n"
+              % (png, title, xlabel, ylabel, ', '.join(plots)))
+    subprocess.run(['gnuplot'], input=script, text=True, check=True)
+    print('plot: %s' % png)
+    return png
