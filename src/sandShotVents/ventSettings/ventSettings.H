@@ -253,18 +253,6 @@ public:
             const scalar magU
         ) const;
 
-        //- Pressure drop [Pa] over face facei of vent patch patchi at
-        //  superficial velocity u (outward positive) [m/s]
-        scalar pressureDrop
-        (
-            const label patchi,
-            const label facei,
-            const scalar u
-        ) const
-        {
-            return resistance(patchi, facei, mag(u))*u;
-        }
-
         //- Sand retained on face facei of vent patch patchi covers area
         //  [m^2]: lowers that face's open fraction when clogging is on
         void addCoveredArea

@@ -273,7 +273,16 @@ void Foam::airPhase::correctAlphac(const basicKinematicCollidingCloud& cloud)
 
     // Sand injected in this step entered through the inlet with its own
     // volume: count it as present at the old time as well
-    if (coupled_ && mesh_.time().timeIndex() > mesh_.time().startTimeIndex())
+    const bool injected = returnReduce
+    (
+        particle::particleCount_ > firstNewId_,
+        orOp<bool>()
+    );
+    if
+    (
+        coupled_ && injected
+     && mesh_.time().timeIndex() > mesh_.time().startTimeIndex()
+    )
     {
         volScalarField& alphac0 = alphac.oldTime();
         alphac0 = max(alphac0 - theta(cloud, true), alphacMin_);
