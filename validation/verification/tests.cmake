@@ -7,7 +7,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
         badInput restart parallel terminalSpeed ventFlow packedBed
-        coupledShot ventBadInput fluidisedBed)
+        coupledShot ventBadInput fluidisedBed disamaticVents)
     add_test(NAME verification.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
@@ -17,6 +17,7 @@ endforeach()
 
 # The long checks first, so that ctest -j2 runs them side by side
 set_tests_properties(verification.fluidisedBed PROPERTIES COST 300)
+set_tests_properties(verification.disamaticVents PROPERTIES COST 250)
 set_tests_properties(verification.settlingBed PROPERTIES COST 200)
 set_tests_properties(verification.coupledShot PROPERTIES COST 100)
 set_tests_properties(verification.parallel PROPERTIES COST 50)

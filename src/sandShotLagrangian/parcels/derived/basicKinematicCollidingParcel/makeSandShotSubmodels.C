@@ -6,13 +6,14 @@ Description
     OpenFOAM's basicKinematicCollidingCloud: the green-sand contact law for
     particle-particle (greenSandPair) and particle-wall (greenSandWall)
     contacts, the shot-slot injection (shotSlotInjection), the vents'
-    patch interaction (ventInteraction) and the particleHistory cloud
-    function object.
+    patch interaction (ventInteraction) and the particleHistory and
+    cavityMass cloud function objects.
 
 \*---------------------------------------------------------------------------*/
 
 #include "basicKinematicCollidingCloud.H"
 
+#include "CavityMass.H"
 #include "GreenSandPair.H"
 #include "GreenSandWall.H"
 #include "ParticleHistory.H"
@@ -24,6 +25,7 @@ Description
 makePairModelType(GreenSandPair, basicKinematicCollidingCloud);
 makeWallModelType(GreenSandWall, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(ParticleHistory, basicKinematicCollidingCloud);
+makeCloudFunctionObjectType(CavityMass, basicKinematicCollidingCloud);
 makeInjectionModelType(ShotSlotInjection, basicKinematicCollidingCloud);
 makePatchInteractionModelType(VentInteraction, basicKinematicCollidingCloud);
 

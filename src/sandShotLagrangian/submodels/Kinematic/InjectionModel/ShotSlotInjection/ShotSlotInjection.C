@@ -175,6 +175,7 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
     diameter_(this->coeffDict().template get<scalar>("diameter")),
     spacing_(this->coeffDict().template get<scalar>("spacing")),
     jitter_(this->coeffDict().template getOrDefault<scalar>("jitter", 0)),
+    seed_(this->coeffDict().template getOrDefault<label>("seed", 0)),
     speed_(),
     massFlowRate_(),
     patchi_(-1),
@@ -331,6 +332,7 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
     diameter_(im.diameter_),
     spacing_(im.spacing_),
     jitter_(im.jitter_),
+    seed_(im.seed_),
     // Re-read rather than clone the tables: a v1912 TableBase copy hands
     // over its interpolator, which still points at the original's samples
     speed_
@@ -418,7 +420,12 @@ void Foam::ShotSlotInjection<CloudType>::setPositionAndCell
     // Seeded by the particle's layer and site, so that every processor
     // (each tries the position; the one holding it keeps it) and a
     // restarted run draw the same offset
-    Random rnd(1 + layer*lattice_.size() + parcelI % lattice_.size());
+    // A stream of its own per (seed, layer, site): reproducible across
+    // ranks and restarts; another seed gives another realisation
+    Random rnd
+    (
+        1 + 7919*seed_ + layer*lattice_.size() + parcelI % lattice_.size()
+    );
     const scalar maxShift = 0.5*jitter_*(spacing_ - diameter_);
     vector shift
     (

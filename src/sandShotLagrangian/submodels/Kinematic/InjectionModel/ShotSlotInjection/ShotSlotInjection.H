@@ -17,7 +17,8 @@ Description
     overlap each other: a DEM contact law must not start from an overlap.
     Each particle is moved in the slot plane by a random offset of at most
     jitter*(spacing - diameter)/2 so that the stream is not a crystal (the
-    same offsets in serial, parallel and restarted runs).
+    same offsets in serial, parallel and restarted runs; another seed gives
+    another realisation of the same shot, for the scatter of repeated runs).
 
     Three modes (keyword mode):
     - velocity (default): the speed is a Function1 of time (e.g. a table
@@ -56,6 +57,7 @@ Usage
         diameter        0.004;          // [m]
         spacing         0.0045;         // lattice spacing, > diameter [m]
         jitter          0.5;            // in [0, 1]
+        seed            0;              // of the jitter (default 0)
         speed           table ((0 4) (0.3 4));   // [m/s]
 
         // mode massFlow: also
@@ -117,6 +119,9 @@ private:
 
         //- Relative random in-plane offset
         scalar jitter_;
+
+        //- Seed of the jitter (another seed: a statistically equal shot)
+        label seed_;
 
         //- Injection speed against time (relative to SOI); velocity and
         //  massFlow modes
