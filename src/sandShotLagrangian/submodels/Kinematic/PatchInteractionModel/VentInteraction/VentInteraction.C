@@ -25,6 +25,17 @@ Foam::VentInteraction<CloudType>::VentInteraction
     (
         this->coeffDict().template getOrDefault<scalar>("wallFriction", 0)
     ),
+    reflectPatches_
+    (
+        cloud.mesh().boundaryMesh().patchSet
+        (
+            this->coeffDict().template getOrDefault<wordRes>
+            (
+                "reflectPatches",
+                wordRes()
+            )
+        )
+    ),
     massRetained_(vents_.groups().size(), Zero),
     nHits_(vents_.groups().size(), Zero),
     massEscaped_(0),
@@ -64,6 +75,7 @@ Foam::VentInteraction<CloudType>::VentInteraction
     vents_(pim.vents_),
     wallRestitution_(pim.wallRestitution_),
     wallFriction_(pim.wallFriction_),
+    reflectPatches_(pim.reflectPatches_),
     massRetained_(pim.massRetained_),
     nHits_(pim.nHits_),
     massEscaped_(pim.massEscaped_),
@@ -119,7 +131,8 @@ bool Foam::VentInteraction<CloudType>::correct
 )
 {
     const label groupi = vents_.groupOfPatch(pp.index());
-    const bool isWall = isA<wallPolyPatch>(pp);
+    const bool isWall =
+        isA<wallPolyPatch>(pp) || reflectPatches_.found(pp.index());
 
     if (groupi < 0 && !isWall)
     {

@@ -19,8 +19,10 @@ Description
     - rebound: it is reflected with ventSettings' reboundCoeffs (e, mu) and
       the hit is counted.
     Walls reflect with wallRestitution and wallFriction (the DEM wall model
-    does the real contact before a particle reaches the face); any other
-    patch lets the particle leave the domain (escaped).
+    does the real contact before a particle reaches the face), and so do
+    the patches named in reflectPatches (e.g. the shot slot, backed by the
+    sand column in the hopper: sand cannot go back up); any other patch
+    lets the particle leave the domain (escaped).
 
     The mass retained at each group is kept in the cloud's output
     properties, so it survives a restart.
@@ -33,6 +35,7 @@ Usage
     {
         wallRestitution 1;   // mirror: the wall model did the contact
         wallFriction    0;
+        reflectPatches  (shotSlot);  // optional: open for the air, not the sand
     }
     \endverbatim
 
@@ -46,6 +49,7 @@ SourceFiles
 
 #include "PatchInteractionModel.H"
 #include "ventSettings.H"
+#include "HashSet.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -68,6 +72,9 @@ class VentInteraction
 
         scalar wallRestitution_;
         scalar wallFriction_;
+
+        //- Patches the sand bounces off as off a wall (not vents)
+        labelHashSet reflectPatches_;
 
         //- Mass retained [kg] and parcels retained or rebounded at each
         //  vent group on this processor since the start of this run
