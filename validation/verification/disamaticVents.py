@@ -13,9 +13,10 @@ It prints, not asserts, the pocket masses of setting 3 against setting 1
 differ only in the jitter seed. Measured (README of run/disamatic): the
 change with the vent setting is within that scatter, coupled and DEM-only,
 so "opening a pocket's vents adds sand" is not shown by this model at
-these sizes; and DEM-only runs of the two settings, which the vent setting
-should not enter, are not bitwise equal (they part after about 0.05 s, as
-runs with another write interval do).
+these sizes. DEM-only runs of the two settings are not bitwise equal
+either: OpenFOAM's PairCollision sums the contacts of particles sharing a
+cell in memory-address order, so any change of the heap layout (a longer
+openGroups list) changes the last bits, which the granular flow amplifies.
 """
 import os
 import shutil
