@@ -68,6 +68,10 @@ def main():
                   (V.CLOUD, INJ + 'patch', 'slot'),
                   (V.CLOUD, INJ + 'sandVolumeFraction', 0.3)],
                  ['patch slot', 'sandCloudProperties'])
+    expect_error('reflectPatches names no patch',
+                 [(V.CLOUD, 'subModels/ventInteractionCoeffs/reflectPatches',
+                   '(shotSlott)')],
+                 ['reflectPatches', 'shotSlott', 'sandCloudProperties'])
     expect_error('alphacMin above 1',
                  [('constant/transportProperties', 'alphacMin', 1.2)],
                  ['alphacMin', 'transportProperties'])

@@ -54,6 +54,28 @@ Foam::VentInteraction<CloudType>::VentInteraction
             << this->coeffDict().name() << nl << exit(FatalIOError);
     }
 
+    // Every reflectPatches name must match a patch: a misspelt slot would
+    // otherwise let the sand escape through it unnoticed
+    const wordRes reflectNames
+    (
+        this->coeffDict().template getOrDefault<wordRes>
+        (
+            "reflectPatches",
+            wordRes()
+        )
+    );
+    for (const wordRe& name : reflectNames)
+    {
+        if (cloud.mesh().boundaryMesh().patchSet(wordRes(1, name), false).empty())
+        {
+            FatalIOErrorInFunction(this->coeffDict())
+                << "reflectPatches entry " << name << " in "
+                << this->coeffDict().name() << " matches no patch; patches: "
+                << cloud.mesh().boundaryMesh().names() << nl
+                << exit(FatalIOError);
+        }
+    }
+
     // Totals of the run this one restarts from
     this->getModelProperty("massRetained", massRetained0_);
     this->getModelProperty("nHits", nHits0_);

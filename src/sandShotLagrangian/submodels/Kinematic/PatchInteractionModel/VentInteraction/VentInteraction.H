@@ -35,7 +35,8 @@ Usage
     {
         wallRestitution 1;   // mirror: the wall model did the contact
         wallFriction    0;
-        reflectPatches  (shotSlot);  // optional: open for the air, not the sand
+        reflectPatches  (shotSlot);  // optional: open for the air, not the sand;
+                                     // each name must match a patch
     }
     \endverbatim
 
