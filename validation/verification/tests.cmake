@@ -17,7 +17,10 @@ endforeach()
 
 # The long checks first, so that ctest -j2 runs them side by side
 set_tests_properties(verification.fluidisedBed PROPERTIES COST 300)
-set_tests_properties(verification.disamaticVents PROPERTIES COST 250)
+# disamaticVents: 12 shots of the default chamber and 2 at the test size,
+# about 20 minutes on 2 cores
+set_tests_properties(verification.disamaticVents PROPERTIES COST 1200
+    TIMEOUT 3600)
 set_tests_properties(verification.settlingBed PROPERTIES COST 200)
 set_tests_properties(verification.coupledShot PROPERTIES COST 100)
 set_tests_properties(verification.parallel PROPERTIES COST 50)

@@ -129,6 +129,19 @@ def check(quantity, value, reference, rel_tol=None, abs_tol=None):
     return ok
 
 
+def bound(quantity, value, lower=None, upper=None):
+    """Record and print a one-sided (or two-sided) bound on a value."""
+    ok = ((lower is None or value >= lower)
+          and (upper is None or value <= upper))
+    _results.append(ok)
+    limit = ' and '.join(t for t in (
+        '>= %.3g' % lower if lower is not None else '',
+        '<= %.3g' % upper if upper is not None else '') if t)
+    print('%-52s %14.6g %25s  %s' % (quantity, value, limit,
+                                     'PASS' if ok else 'FAIL'))
+    return ok
+
+
 def require(quantity, condition, detail=''):
     """Record and print a yes/no check."""
     _results.append(bool(condition))
