@@ -55,3 +55,4 @@ gtest_discover_tests(greenSandContactTest TEST_PREFIX "unit."
 # Scripted verification cases (validation/verification/tests.cmake)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/verification/tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/calibration/tests.cmake OPTIONAL)

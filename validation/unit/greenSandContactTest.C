@@ -647,6 +647,34 @@ TEST(ConstantTorqueRolling, ZeroForZeroRelativeSpin)
 }
 
 
+// rollingSpin tangential: the torque opposes w_rel less its twist about n
+// (as LIGGGHTS' cdt); a pure twist meets no torque, and in the default
+// (relative) mode the full one; roundings only
+TEST(ConstantTorqueRolling, TangentialSpinIgnoresTwist)
+{
+    const double muR = 0.1, Fn = 2.5e-3, dt = 1e-7;
+    const vec3 wi(0, 20, 5), wj(3, -10, 0), wRel = wi - wj;
+    const contactGeometry g = spinningPair(wi, wj);
+    contactParameters p = makeParameters(1, 0, muR);
+    p.rollingSpinTangential = true;
+
+    const vec3 wTan = wRel - dot(wRel, g.normal)*g.normal;
+    ASSERT_GT(std::abs(dot(wRel, g.normal)), 0.1*mag(wRel));  // has twist
+    const double magnitude = muR*rollRstar*Fn;
+    const vec3 T = constantTorqueRolling(g, p, Fn, dt);
+    EXPECT_TRUE(vecNear(T, -magnitude*unit(wTan), 1e-12*magnitude));
+    EXPECT_LE(std::abs(dot(T, g.normal)), 1e-12*magnitude);
+
+    // A pure twist about n
+    const vec3 twist = 7.0*g.normal;
+    const contactGeometry gTwist = spinningPair(twist, vec3());
+    EXPECT_EQ(mag(constantTorqueRolling(gTwist, p, Fn, dt)), 0);
+    p.rollingSpinTangential = false;
+    const vec3 Trelative = constantTorqueRolling(gTwist, p, Fn, dt);
+    EXPECT_TRUE(vecNear(Trelative, -magnitude*unit(twist), 1e-12*magnitude));
+}
+
+
 // * * * * * * * * * * * * * * Composed contact law * * * * * * * * * * * * * //
 
 namespace

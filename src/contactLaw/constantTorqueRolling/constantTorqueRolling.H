@@ -10,7 +10,11 @@ Description
 
         T_rol,i = -(w_rel/|w_rel|) mu_r R_eq |F_n|,   w_rel = w_i - w_j
 
-    with R_eq = R* (R_i for a wall); body j receives -T_rol,i.
+    with R_eq = R* (R_i for a wall); body j receives -T_rol,i. With
+    rollingSpin tangential (contactParameters::rollingSpinTangential) w_rel
+    is replaced by its part normal to the contact normal n,
+    w_rel - (w_rel.n) n: no torque against twisting about n, as LIGGGHTS'
+    rolling_friction cdt (validation/calibration/sandPileCrossCode.py).
 
     The torque is limited so that on its own it cannot reverse w_rel within
     one step: |T| <= |w_rel|/(dt (1/I_i + 1/I_j)). Without the limit the
@@ -36,7 +40,11 @@ inline vec3 constantTorqueRolling
     double dt
 )
 {
-    const double spin = mag(g.relativeSpin);
+    const vec3 w =
+        p.rollingSpinTangential
+      ? g.relativeSpin - dot(g.relativeSpin, g.normal)*g.normal
+      : g.relativeSpin;
+    const double spin = mag(w);
     if (spin <= 0 || p.rollingResistance <= 0)
     {
         return vec3();
@@ -49,7 +57,7 @@ inline vec3 constantTorqueRolling
         torque = stopping;
     }
 
-    return (-torque/spin)*g.relativeSpin;
+    return (-torque/spin)*w;
 }
 
 } // End namespace contactLaw

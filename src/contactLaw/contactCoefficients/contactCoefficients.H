@@ -16,6 +16,11 @@ Description
         rollingResistance  mu_r  [-]      >= 0
         cohesionEnergy     W     [J/m^2]  >= 0
 
+    and one model choice, rollingSpin: which spin the rolling torque opposes,
+    the relative spin w_i - w_j (relative, the seed paper's eq. 4, the
+    default) or only its part normal to the contact normal (tangential: no
+    torque against twisting, as LIGGGHTS' rolling_friction cdt).
+
     contactParameters holds the effective quantities of one contact type
     (particle-particle or particle-wall), computed once from the two
     materials (closures of ../shared/design/physics.md; Di Renzo & Di Maio,
@@ -57,6 +62,7 @@ struct contactCoefficients
     double staticFriction = 0;
     double rollingResistance = 0;
     double cohesionEnergy = 0;
+    bool rollingSpinTangential = false;  // rollingSpin tangential
 };
 
 
@@ -129,6 +135,7 @@ struct contactParameters
     double staticFriction = 0;           // mu_s
     double rollingResistance = 0;        // mu_r
     double cohesionEnergy = 0;           // W
+    bool rollingSpinTangential = false;  // oppose w_rel without twist
 };
 
 
@@ -160,6 +167,7 @@ inline contactParameters makeContactParameters
     p.staticFriction = c.staticFriction;
     p.rollingResistance = c.rollingResistance;
     p.cohesionEnergy = c.cohesionEnergy;
+    p.rollingSpinTangential = c.rollingSpinTangential;
 
     return p;
 }

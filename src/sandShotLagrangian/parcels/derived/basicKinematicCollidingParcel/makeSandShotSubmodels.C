@@ -6,8 +6,8 @@ Description
     OpenFOAM's basicKinematicCollidingCloud: the green-sand contact law for
     particle-particle (greenSandPair) and particle-wall (greenSandWall)
     contacts, the shot-slot injection (shotSlotInjection), the vents'
-    patch interaction (ventInteraction) and the particleHistory and
-    cavityMass cloud function objects.
+    patch interaction (ventInteraction) and the particleHistory, cavityMass
+    and pileProfile cloud function objects.
 
 \*---------------------------------------------------------------------------*/
 
@@ -17,6 +17,7 @@ Description
 #include "GreenSandPair.H"
 #include "GreenSandWall.H"
 #include "ParticleHistory.H"
+#include "PileProfile.H"
 #include "ShotSlotInjection.H"
 #include "VentInteraction.H"
 
@@ -26,6 +27,7 @@ makePairModelType(GreenSandPair, basicKinematicCollidingCloud);
 makeWallModelType(GreenSandWall, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(ParticleHistory, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(CavityMass, basicKinematicCollidingCloud);
+makeCloudFunctionObjectType(PileProfile, basicKinematicCollidingCloud);
 makeInjectionModelType(ShotSlotInjection, basicKinematicCollidingCloud);
 makePatchInteractionModelType(VentInteraction, basicKinematicCollidingCloud);
 

@@ -60,6 +60,19 @@ contactLaw::contactCoefficients Foam::greenSandCoefficients::readContact
     c.staticFriction = read(dict, "staticFriction");
     c.rollingResistance = read(dict, "rollingResistance");
     c.cohesionEnergy = read(dict, "cohesionEnergy");
+
+    // Model choice, not a coefficient: which spin the rolling torque opposes
+    const word spin =
+        dict.getOrDefault<word>("rollingSpin", "relative", keyType::LITERAL);
+    if (spin != "relative" && spin != "tangential")
+    {
+        FatalIOErrorInFunction(dict)
+            << "rollingSpin " << spin << " in dictionary " << dict.name()
+            << " is neither relative (w_i - w_j, the default) nor tangential"
+            << " (w_i - w_j without its twist about the contact normal)"
+            << nl << exit(FatalIOError);
+    }
+    c.rollingSpinTangential = (spin == "tangential");
     return c;
 }
 
@@ -75,6 +88,7 @@ void Foam::greenSandCoefficients::report
         << p.effectiveShearModulus << " Pa, damping ratio = "
         << p.dampingRatio << ", mu_s = " << p.staticFriction
         << ", mu_r = " << p.rollingResistance
+        << (p.rollingSpinTangential ? " (against the tangential spin)" : "")
         << ", W = " << p.cohesionEnergy << " J/m^2" << endl;
 }
 

@@ -1,0 +1,314 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+\*---------------------------------------------------------------------------*/
+
+#include "PileProfile.H"
+#include "Pstream.H"
+#include "mathematicalConstants.H"
+
+#include <limits>
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::PileProfile<CloudType>::checkCoeffs() const
+{
+    const dictionary& dict = this->coeffDict();
+    auto bad = [&dict](const word& key, const string& why)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry " << key << " in " << dict.name() << ' ' << why.c_str()
+            << nl << exit(FatalIOError);
+    };
+
+    if (radius_ <= 0) bad("radius", "must be positive");
+    if (binWidth_ <= 0 || binWidth_ > radius_)
+    {
+        bad("binWidth", "must be positive and at most the radius");
+    }
+    if (nSectors_ < 1) bad("nSectors", "must be at least 1");
+    if (flank_.x() < 0 || flank_.y() > 1 || flank_.x() >= flank_.y())
+    {
+        bad("flank", "must be (lo hi) with 0 <= lo < hi <= 1");
+    }
+    if (interval_ < 1) bad("interval", "must be at least 1");
+    if (dict.found("baseHeight") && baseHeight_ <= 0)
+    {
+        bad("baseHeight", "must be positive");
+    }
+    if (dict.found("maxSpeed") && maxSpeed_ <= 0)
+    {
+        bad("maxSpeed", "must be positive");
+    }
+}
+
+
+template<class CloudType>
+Foam::scalarList Foam::PileProfile<CloudType>::profile
+(
+    label& nParticles,
+    scalar& dMax
+) const
+{
+    const vector g(this->owner().g().value());
+    if (mag(g) < VSMALL)
+    {
+        FatalErrorInFunction
+            << "pileProfile " << this->modelName() << " needs gravity to "
+            << "tell up from down; constant/g is zero" << exit(FatalError);
+    }
+    const vector up(-g/mag(g));
+
+    // A fixed reference direction in the plate for the sectors
+    vector e1(up ^ vector(1, 0, 0));
+    if (mag(e1) < 0.5) e1 = up ^ vector(0, 0, 1);
+    e1 /= mag(e1);
+    const vector e2(up ^ e1);
+
+    const label nRings = label(radius_/binWidth_ + 0.5);
+    scalarList top(nRings*nSectors_, Zero);
+    nParticles = 0;
+    dMax = 0;
+
+    for (const typename CloudType::parcelType& p : this->owner())
+    {
+        if (maxSpeed_ > 0 && magSqr(p.U()) > sqr(maxSpeed_)) continue;
+
+        const vector dx(p.position() - axis_);
+        const scalar z = (dx & up) + 0.5*p.d();
+        const vector radial(dx - (dx & up)*up);
+        const scalar r = mag(radial);
+        const label ring = label(r/binWidth_);
+        if (ring >= nRings) continue;
+
+        const scalar phi =
+            atan2(radial & e2, radial & e1) + constant::mathematical::pi;
+        const label sector = min
+        (
+            label(phi/constant::mathematical::twoPi*nSectors_),
+            nSectors_ - 1
+        );
+        scalar& t = top[ring*nSectors_ + sector];
+        t = max(t, z);
+        ++nParticles;
+        dMax = max(dMax, p.d());
+    }
+
+    Pstream::listCombineGather(top, maxEqOp<scalar>());
+    Pstream::listCombineScatter(top);
+    reduce(nParticles, sumOp<label>());
+    reduce(dMax, maxOp<scalar>());
+
+    scalarList h(nRings, Zero);
+    forAll(h, ring)
+    {
+        for (label s = 0; s < nSectors_; ++s)
+        {
+            h[ring] += top[ring*nSectors_ + s];
+        }
+        h[ring] /= nSectors_;
+    }
+    return h;
+}
+
+
+template<class CloudType>
+typename Foam::PileProfile<CloudType>::pileShape
+Foam::PileProfile<CloudType>::shape
+(
+    const scalarList& h,
+    const label nParticles,
+    const scalar dMax
+) const
+{
+    pileShape s{nParticles, 0, 0, std::numeric_limits<scalar>::quiet_NaN()};
+
+    // The apex: the first highest ring (the innermost rings hold few
+    // particles, so a pile may dip at the axis)
+    label apex = 0;
+    forAll(h, ring)
+    {
+        if (h[ring] > s.height)
+        {
+            s.height = h[ring];
+            apex = ring;
+        }
+    }
+
+    const scalar hBase = baseHeight_ > 0 ? baseHeight_ : 1.5*dMax;
+    label nBase = apex;
+    while (nBase < h.size() && h[nBase] > hBase) ++nBase;
+    s.baseRadius = nBase*binWidth_;
+
+    // Least squares h = a + b r over the flank: rings outward of the apex
+    scalar n = 0, sr = 0, sh = 0, srr = 0, srh = 0;
+    for (label ring = apex + 1; ring < nBase; ++ring)
+    {
+        if
+        (
+            h[ring] >= flank_.x()*s.height
+         && h[ring] <= flank_.y()*s.height
+        )
+        {
+            const scalar r = (ring + 0.5)*binWidth_;
+            n += 1;
+            sr += r;
+            sh += h[ring];
+            srr += r*r;
+            srh += r*h[ring];
+        }
+    }
+    const scalar det = n*srr - sr*sr;
+    if (n >= 2 && det > 0)
+    {
+        const scalar slope = (n*srh - sr*sh)/det;
+        s.angle = radToDeg(atan(-slope));
+    }
+    return s;
+}
+
+
+template<class CloudType>
+void Foam::PileProfile<CloudType>::openFile()
+{
+    if (!Pstream::master() || filePtr_.valid())
+    {
+        return;
+    }
+
+    const Time& time = this->owner().time();
+    const fileName dir =
+        this->outputDir()/time.timeName(time.startTime().value());
+    mkDir(dir);
+
+    filePtr_.reset(new OFstream(dir/"pileProfile.dat"));
+    OFstream& os = filePtr_();
+    os.precision(8);
+    os  << "# pileProfile of cloud " << this->owner().name()
+        << ": axis " << axis_ << ", rings of " << binWidth_ << " m to "
+        << radius_ << " m, " << nSectors_ << " sectors, flank fit between "
+        << flank_.x() << " and " << flank_.y() << " of the height";
+    if (maxSpeed_ > 0)
+    {
+        os  << ", particles slower than " << maxSpeed_ << " m/s";
+    }
+    os  << nl
+        << "# t particles height_m baseRadius_m angleOfRepose_deg" << nl;
+}
+
+
+template<class CloudType>
+void Foam::PileProfile<CloudType>::write()
+{
+    label nParticles = 0;
+    scalar dMax = 0;
+    const scalarList h(profile(nParticles, dMax));
+
+    if (Pstream::master())
+    {
+        const fileName dir = this->writeTimeDir();
+        mkDir(dir);
+        OFstream os(dir/"profile.dat");
+        os.precision(8);
+        os  << "# pile surface height against radius, time "
+            << this->owner().time().timeName() << nl
+            << "# r_m h_m" << nl;
+        forAll(h, ring)
+        {
+            os  << (ring + 0.5)*binWidth_ << ' ' << h[ring] << nl;
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::PileProfile<CloudType>::PileProfile
+(
+    const dictionary& dict,
+    CloudType& owner,
+    const word& modelName
+)
+:
+    CloudFunctionObject<CloudType>(dict, owner, modelName, typeName),
+    axis_(this->coeffDict().template get<point>("axis")),
+    radius_(this->coeffDict().template get<scalar>("radius")),
+    binWidth_(this->coeffDict().template get<scalar>("binWidth")),
+    nSectors_(this->coeffDict().template getOrDefault<label>("nSectors", 8)),
+    flank_
+    (
+        this->coeffDict().template getOrDefault<Vector2D<scalar>>
+        (
+            "flank",
+            Vector2D<scalar>(0.2, 0.8)
+        )
+    ),
+    baseHeight_
+    (
+        this->coeffDict().template getOrDefault<scalar>("baseHeight", -1)
+    ),
+    maxSpeed_(this->coeffDict().template getOrDefault<scalar>("maxSpeed", -1)),
+    interval_(this->coeffDict().template getOrDefault<label>("interval", 100)),
+    stepsSinceLine_(0),
+    filePtr_()
+{
+    checkCoeffs();
+}
+
+
+template<class CloudType>
+Foam::PileProfile<CloudType>::PileProfile(const PileProfile<CloudType>& pp)
+:
+    CloudFunctionObject<CloudType>(pp),
+    axis_(pp.axis_),
+    radius_(pp.radius_),
+    binWidth_(pp.binWidth_),
+    nSectors_(pp.nSectors_),
+    flank_(pp.flank_),
+    baseHeight_(pp.baseHeight_),
+    maxSpeed_(pp.maxSpeed_),
+    interval_(pp.interval_),
+    stepsSinceLine_(0),
+    filePtr_()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::PileProfile<CloudType>::postEvolve()
+{
+    const Time& time = this->owner().time();
+    const bool last =
+        time.value() + 0.5*time.deltaTValue() >= time.endTime().value();
+
+    if (++stepsSinceLine_ >= interval_ || last)
+    {
+        stepsSinceLine_ = 0;
+
+        label nParticles = 0;
+        scalar dMax = 0;
+        const scalarList h(profile(nParticles, dMax));
+        const pileShape s(shape(h, nParticles, dMax));
+
+        Info<< "pileProfile: t = " << time.value() << " s, particles = "
+            << s.particles << ", height = " << s.height
+            << " m, base radius = " << s.baseRadius
+            << " m, angle of repose = " << s.angle << " deg" << endl;
+
+        if (Pstream::master())
+        {
+            openFile();
+            OFstream& os = filePtr_();
+            os  << time.value() << ' ' << s.particles << ' ' << s.height
+                << ' ' << s.baseRadius << ' ' << s.angle << nl;
+            os.flush();
+        }
+    }
+
+    CloudFunctionObject<CloudType>::postEvolve();
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,209 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Class
+    Foam::PileProfile
+
+Group
+    grpLagrangianIntermediateFunctionObjects
+
+Description
+    The surface profile of a sand pile around a vertical axis and the angle
+    of repose fitted to it: the calibration pile of run/calibration/sandPile.
+
+    "Up" is against gravity; the plate is the plane through the axis point
+    normal to it. Around the axis, rings of width binWidth out to radius
+    are cut into nSectors sectors; the surface height of a ring-sector is
+    the highest particle top (centre height + d/2) in it, and the profile
+    h(r) of a ring the mean over its sectors (an empty sector counts 0), so
+    that a lopsided pile is averaged, not enveloped. From the profile:
+    - height: the largest h(r), at the apex ring (the first such ring; the
+      innermost rings hold few particles, so a pile may dip at the axis);
+    - base radius: the outer edge of the last ring, counted outward from
+      the apex without a gap, whose h exceeds baseHeight (default 1.5
+      particle diameters: more than the one loose layer that rolls out
+      ahead of the toe);
+    - angle of repose: atan of minus the slope of the least-squares line
+      through the rings between the apex and the base radius whose h lies
+      between flank[0] and flank[1] times the height (default 0.2 and 0.8:
+      the flank, without the rounded apex and the toe).
+    With maxSpeed, only particles slower than it count: the falling stream
+    of a pour is not the pile.
+
+    Every interval steps it writes one line to
+
+        postProcessing/lagrangian/<cloud>/<name>/<startTime>/pileProfile.dat
+
+    (time, particles within radius, height, base radius [m], angle [deg])
+    and prints it as a line starting with `pileProfile:`; the last such line
+    of a run is its summary. At write times it writes the profile,
+    <name>/<time>/profile.dat (r of the ring centre, h [m]).
+
+Usage
+    \verbatim
+    cloudFunctions
+    {
+        pile
+        {
+            type        pileProfile;
+            axis        (0.07 0 0.07);  // on the plate, under the funnel [m]
+            radius      0.07;           // profile out to [m]
+            binWidth    0.004;          // ring width [m]
+            nSectors    8;              // optional, default 8
+            flank       (0.2 0.8);      // optional, fraction of the height
+            baseHeight  0.006;          // optional, default 1.5 d [m]
+            maxSpeed    0.5;            // optional, default: all [m/s]
+            interval    100;            // optional: steps between lines
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    PileProfile.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef PileProfile_H
+#define PileProfile_H
+
+#include "CloudFunctionObject.H"
+#include "OFstream.H"
+#include "Vector2D.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class CloudType>
+class PileProfile
+:
+    public CloudFunctionObject<CloudType>
+{
+public:
+
+    //- What the profile gives
+    struct pileShape
+    {
+        label particles;
+        scalar height;
+        scalar baseRadius;
+        scalar angle;       // [deg]; NaN when fewer than 2 flank rings
+    };
+
+
+private:
+
+    // Private data
+
+        //- A point on the axis, on the plate [m]
+        point axis_;
+
+        //- Profile out to this radius [m]
+        scalar radius_;
+
+        //- Ring width [m]
+        scalar binWidth_;
+
+        //- Sectors a ring is cut into
+        label nSectors_;
+
+        //- Flank: fit between these fractions of the height
+        Vector2D<scalar> flank_;
+
+        //- Height above which a ring belongs to the pile [m]; <0: 1.5 d
+        scalar baseHeight_;
+
+        //- Only particles slower than this make the surface [m/s]; <0: all
+        scalar maxSpeed_;
+
+        //- Steps between lines
+        label interval_;
+
+        //- Steps since the last line
+        label stepsSinceLine_;
+
+        //- Output file (master only)
+        autoPtr<OFstream> filePtr_;
+
+
+    // Private Member Functions
+
+        //- Check the coefficients; FatalIOError naming file and keyword
+        void checkCoeffs() const;
+
+        //- Mean surface height of each ring [m], summed over processors;
+        //  also the particle count and the largest diameter
+        scalarList profile(label& nParticles, scalar& dMax) const;
+
+        //- Height, base radius and angle from a profile
+        pileShape shape
+        (
+            const scalarList& h,
+            const label nParticles,
+            const scalar dMax
+        ) const;
+
+        //- Open the file and write its header
+        void openFile();
+
+
+protected:
+
+    //- Write the profile at write times
+    virtual void write();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("pileProfile");
+
+
+    // Constructors
+
+        //- Construct from dictionary
+        PileProfile
+        (
+            const dictionary& dict,
+            CloudType& owner,
+            const word& modelName
+        );
+
+        //- Construct copy
+        PileProfile(const PileProfile<CloudType>& pp);
+
+        //- Construct and return a clone
+        virtual autoPtr<CloudFunctionObject<CloudType>> clone() const
+        {
+            return autoPtr<CloudFunctionObject<CloudType>>
+            (
+                new PileProfile<CloudType>(*this)
+            );
+        }
+
+
+    //- Destructor
+    virtual ~PileProfile() = default;
+
+
+    // Member Functions
+
+        //- Record the pile's shape after the cloud has evolved
+        virtual void postEvolve();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "PileProfile.C"
+#endif
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,90 @@
+#!/usr/bin/env python3
+"""sandPileDirections: the sand pile responds to its coefficients in the
+directions physics demands (issue 5, section 3).
+
+Pours run/calibration/sandPile (test size) with one coefficient low and
+high, the others at the case's values, and checks that the pile stands
+steeper, i.e. higher with the same sand poured, with
+- more particle-particle rolling resistance (mu_r,p-p 0.1 against 0.5);
+- more cohesion (W 0 against 0.2 J/m^2).
+The observable is the pile height of the pileProfile function object: a
+pour of 1026 clusters gives a height that scatters by about 0.7 mm from
+pour to pour (another injection jitter; measured 2026-12-15 over three
+pours, twice), while the fitted angle of repose of so small a pile
+scatters by about 3 degrees (the flank spans four or five rings), so the
+angle is printed, not asserted. Each change must exceed 1.5 mm, about
+1.6 standard deviations of the difference of two pours; measured: see
+run/calibration/README.md.
+"""
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..', 'verification'))
+import verification as V  # noqa: E402
+
+CASE = os.path.join(V.ROOT, 'run', 'calibration', 'sandPile')
+BUILD = os.path.join(V.ROOT, 'validation', 'build', 'calibration',
+                     'sandPileDirections')
+COEFFS = 'constant/greenSandCoefficients'
+RESULT = 'postProcessing/lagrangian/sandCloud/pile/0/pileProfile.dat'
+
+# (what, dictionary entry, low, high, smallest height gain [m])
+DIRECTIONS = [
+    ('rolling resistance mu_r,p-p', 'particleParticle/rollingResistance',
+     0.1, 0.5, 1.5e-3),
+    ('cohesion W [J/m^2]', 'particleParticle/cohesionEnergy', 0.0, 0.2,
+     1.5e-3),
+]
+
+
+def pour(name, entry, value):
+    folder = os.path.join(BUILD, name)
+    if os.path.exists(folder):
+        shutil.rmtree(folder)
+    shutil.copytree(CASE, folder, ignore=lambda d, e: [
+        x for x in e if os.path.samefile(d, CASE) and V.is_output(x)])
+    V.set_entry(folder, COEFFS, entry, value)
+    return folder
+
+
+def main():
+    folders = []
+    for what, entry, low, high, _ in DIRECTIONS:
+        key = entry.split('/')[1]
+        folders += [pour('%s-%g' % (key, low), entry, low),
+                    pour('%s-%g' % (key, high), entry, high)]
+    running = []
+    for folder in folders:
+        while len([p for _, p in running if p.poll() is None]) >= 2:
+            time.sleep(2)
+        running.append((folder, subprocess.Popen(
+            ['./Allrun'], cwd=folder, stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT, text=True, errors='replace')))
+    shape = {}
+    for folder, proc in running:
+        out, _ = proc.communicate()
+        if proc.returncode:
+            sys.stdout.write(out[-3000:])
+            raise SystemExit('sandPileDirections: %s failed' % folder)
+        with open(os.path.join(folder, RESULT)) as f:
+            last = [line.split() for line in f
+                    if line.strip() and not line.startswith('#')][-1]
+        shape[folder] = [float(x) for x in last]
+
+    V.header('Steeper pile: height gain [m] from the low to the high value')
+    for k, (what, entry, low, high, gain) in enumerate(DIRECTIONS):
+        lo, hi = shape[folders[2*k]], shape[folders[2*k + 1]]
+        print('%s %g -> %g: height %.2f -> %.2f mm, base radius %.0f -> '
+              '%.0f mm, angle of repose %.1f -> %.1f deg'
+              % (what, low, high, 1000*lo[2], 1000*hi[2], 1000*lo[3],
+                 1000*hi[3], lo[4], hi[4]))
+        V.bound('%s: height gain [m]' % what, hi[2] - lo[2], lower=gain)
+    V.finish()
+
+
+if __name__ == '__main__':
+    main()
