@@ -60,6 +60,12 @@ def main():
     expect_error('malformed cohesion', setter(V.PAIR + 'cohesionEnergy',
                                               'abc'),
                  ['cohesionEnergy', where])
+    expect_error('unknown rolling spin',
+                 lambda case: subprocess.run(
+                     ['foamDictionary', '-entry', V.WALL + 'rollingSpin',
+                      '-add', 'twisting', os.path.join(case, V.CLOUD)],
+                     check=True, stdout=subprocess.DEVNULL),
+                 ['rollingSpin', 'twisting', where, 'greenSandWallCoeffs'])
 
     # Unsafe sub-step: 1e-4 s with one sub-step; t_R = 1.22e-4 s
     _, log = expect_error(
