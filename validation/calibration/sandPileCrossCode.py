@@ -77,37 +77,6 @@ def value(case, dict_file, entry):
     return float(out)
 
 
-def hertz_restitution(beta, step=2e-4):
-    """Restitution of the damped Hertz impact (src/contactLaw/
-    restitutionDamping: x'' = -max(0, x^1.5 + sqrt5 beta x^0.25 x'))."""
-    g = math.sqrt(5.0)*beta
-    x, v = 0.0, 1.0
-    while True:
-        def acc(x, v):
-            return -max(0.0, x**1.5 + g*max(x, 0.0)**0.25*v) if x > 0 \
-                else 0.0
-        # classical RK4
-        k1x, k1v = v, acc(x, v)
-        k2x, k2v = v + 0.5*step*k1v, acc(x + 0.5*step*k1x, v + 0.5*step*k1v)
-        k3x, k3v = v + 0.5*step*k2v, acc(x + 0.5*step*k2x, v + 0.5*step*k2v)
-        k4x, k4v = v + step*k3v, acc(x + step*k3x, v + step*k3v)
-        x += step*(k1x + 2*k2x + 2*k3x + k4x)/6
-        v += step*(k1v + 2*k2v + 2*k3v + k4v)/6
-        if x <= 0 or (v < 0 and acc(x, v) == 0):
-            return -v
-
-
-def beta_of(e):
-    lo, hi = 0.0, 0.999
-    for _ in range(60):
-        mid = 0.5*(lo + hi)
-        if hertz_restitution(mid) > e:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5*(lo + hi)
-
-
 def liggghts_restitution(beta):
     """The e whose LIGGGHTS closure beta = -ln e/sqrt(pi^2 + ln^2 e) is
     beta."""
@@ -270,8 +239,10 @@ def main():
     pw = lambda k: g(coef, 'particleWall/' + k)
     p = dict(W=W, H=g(par, 'boxHeight'), skin=0.1*d, E=E, nu=nu,
              Ew=pw('youngsModulus'), nuw=pw('poissonsRatio'),
-             e=liggghts_restitution(beta_of(pp('restitution'))),
-             ew=liggghts_restitution(beta_of(pw('restitution'))),
+             e=liggghts_restitution(
+                 V.hertz_damping_ratio(pp('restitution'))),
+             ew=liggghts_restitution(
+                 V.hertz_damping_ratio(pw('restitution'))),
              mu=pp('staticFriction'), muw=pw('staticFriction'),
              mur=pp('rollingResistance'), murw=pw('rollingResistance'),
              dt=dt, rho=rho, R=0.5*d, x0=x_out,

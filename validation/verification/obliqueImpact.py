@@ -21,39 +21,6 @@ import verification as V
 TOL = 0.02
 
 
-def restitution(beta, h=1e-3):
-    """Rebound speed of the scaled damped Hertz impact (dashpot cannot
-    pull): x'' = -max(0, x^1.5 + sqrt(5) beta x^0.25 x')."""
-    g = math.sqrt(5)*beta
-    x, v = 0.0, 1.0
-
-    def acc(x, v):
-        if x <= 0:
-            return 0.0
-        f = x**1.5 + g*x**0.25*v
-        return -f if f > 0 else 0.0
-    while True:
-        k1x, k1v = v, acc(x, v)
-        k2x, k2v = v + 0.5*h*k1v, acc(x + 0.5*h*k1x, v + 0.5*h*k1v)
-        k3x, k3v = v + 0.5*h*k2v, acc(x + 0.5*h*k2x, v + 0.5*h*k2v)
-        k4x, k4v = v + h*k3v, acc(x + h*k3x, v + h*k3v)
-        x += h/6*(k1x + 2*k2x + 2*k3x + k4x)
-        v += h/6*(k1v + 2*k2v + 2*k3v + k4v)
-        if x <= 0 or (v < 0 and acc(x, v) == 0):
-            return -v
-
-
-def damping_ratio(e):
-    lo, hi = 0.0, 2.0
-    for _ in range(50):
-        mid = 0.5*(lo + hi)
-        if restitution(mid) > e:
-            lo = mid
-        else:
-            hi = mid
-    return 0.5*(lo + hi)
-
-
 def reference(vt, vn, R, m, Es, Gs, mu, beta, dt):
     """Planar sphere-wall impact: returns (v_t after, spin after)."""
     I = 0.4*m*R**2
@@ -90,7 +57,7 @@ def main():
     mu = V.get_entry(case, V.CLOUD, V.WALL + 'staticFriction')
     dt = V.get_entry(case, 'system/controlDict', 'deltaT')
     Es, Gs = V.effective_moduli(m['E'], m['nu'], m['Ew'], m['nuw'])
-    beta = damping_ratio(e)
+    beta = V.hertz_damping_ratio(e)
 
     tracks = V.particle_history(case)
     V.header('Oblique impact, e = %g, mu_s,p-w = %g (reference: fine-step '

@@ -4,6 +4,7 @@
 
 #include "CavityMass.H"
 #include "Pstream.H"
+#include "startTimeFile.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -52,14 +53,8 @@ void Foam::CavityMass<CloudType>::openFile()
         return;
     }
 
-    const Time& time = this->owner().time();
-    const fileName dir =
-        this->outputDir()/time.timeName(time.startTime().value());
-    mkDir(dir);
-
-    filePtr_.reset(new OFstream(dir/"cavityMass.dat"));
+    filePtr_ = startTimeFile(*this, "cavityMass.dat", 10);
     OFstream& os = filePtr_();
-    os.precision(10);
     os  << "# cavityMass of cloud " << this->owner().name()
         << ": sand mass [kg] and fill fraction (solid volume over box volume"
         << " x " << packedSolidFraction_ << ") of each cavity" << nl;

@@ -4,6 +4,7 @@
 
 #include "ParticleHistory.H"
 #include "Pstream.H"
+#include "startTimeFile.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -15,14 +16,8 @@ void Foam::ParticleHistory<CloudType>::openFile()
         return;
     }
 
-    const Time& time = this->owner().time();
-    const fileName dir =
-        this->outputDir()/time.timeName(time.startTime().value());
-    mkDir(dir);
-
-    filePtr_.reset(new OFstream(dir/"particleHistory.dat"));
+    filePtr_ = startTimeFile(*this, "particleHistory.dat", 12);
     OFstream& os = filePtr_();
-    os.precision(12);
     os  << "# particleHistory of cloud " << this->owner().name() << nl
         << "# time origProc origId d x y z Ux Uy Uz omegax omegay omegaz"
         << nl;

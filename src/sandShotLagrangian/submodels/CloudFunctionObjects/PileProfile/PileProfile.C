@@ -4,6 +4,7 @@
 
 #include "PileProfile.H"
 #include "Pstream.H"
+#include "startTimeFile.H"
 #include "mathematicalConstants.H"
 
 #include <limits>
@@ -176,14 +177,8 @@ void Foam::PileProfile<CloudType>::openFile()
         return;
     }
 
-    const Time& time = this->owner().time();
-    const fileName dir =
-        this->outputDir()/time.timeName(time.startTime().value());
-    mkDir(dir);
-
-    filePtr_.reset(new OFstream(dir/"pileProfile.dat"));
+    filePtr_ = startTimeFile(*this, "pileProfile.dat", 8);
     OFstream& os = filePtr_();
-    os.precision(8);
     os  << "# pileProfile of cloud " << this->owner().name()
         << ": axis " << axis_ << ", rings of " << binWidth_ << " m to "
         << radius_ << " m, " << nSectors_ << " sectors, flank fit between "
