@@ -18,7 +18,7 @@ endforeach()
 # The long checks first, so that ctest -j2 runs them side by side
 set_tests_properties(verification.fluidisedBed PROPERTIES COST 300)
 # disamaticVents: 12 shots of the default chamber and 2 at the test size,
-# about 20 minutes on 2 cores
+# 32 minutes on 2 cores beside the other checks (CI, 2026-12-15)
 set_tests_properties(verification.disamaticVents PROPERTIES COST 1200
     TIMEOUT 3600)
 set_tests_properties(verification.settlingBed PROPERTIES COST 200)
