@@ -11,5 +11,5 @@ foreach(check sandPileDirections)
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/calibration/${check}.py)
     set_tests_properties(calibration.${check} PROPERTIES
-        LABELS calibration TIMEOUT 1200 COST 150)
+        LABELS calibration TIMEOUT 2400 COST 150)
 endforeach()

@@ -12,15 +12,17 @@ foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
     set_tests_properties(verification.${check} PROPERTIES
-        LABELS verification TIMEOUT 1200)
+        LABELS verification TIMEOUT 2400)
 endforeach()
 
 # The long checks first, so that ctest -j2 runs them side by side
 set_tests_properties(verification.fluidisedBed PROPERTIES COST 300)
 # disamaticVents: 12 shots of the default chamber and 2 at the test size,
-# 32 minutes on 2 cores beside the other checks (CI, 2026-12-15)
+# two to four at a time: it takes both cores, so that ctest runs nothing
+# beside it (beside it, fluidisedBed once took 1200 s instead of 300)
 set_tests_properties(verification.disamaticVents PROPERTIES COST 1200
-    TIMEOUT 3600)
+    TIMEOUT 3600 PROCESSORS 2)
+set_tests_properties(verification.parallel PROPERTIES PROCESSORS 2)
 set_tests_properties(verification.settlingBed PROPERTIES COST 200)
 set_tests_properties(verification.coupledShot PROPERTIES COST 100)
 set_tests_properties(verification.parallel PROPERTIES COST 50)
