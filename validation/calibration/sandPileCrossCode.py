@@ -52,18 +52,11 @@ sys.path.insert(0, os.path.join(HERE, '..', 'verification'))
 import pileShape as P  # noqa: E402
 import verification as V  # noqa: E402
 
-CASE = os.path.join(V.ROOT, 'run', 'calibration', 'sandPile')
+CASES = os.path.join(V.ROOT, 'run', 'calibration')
 BUILD = os.path.join(V.ROOT, 'validation', 'build', 'calibration')
 OURS = os.path.join(BUILD, 'sandPileCrossCode-sandShotFoam')
 THEIRS = os.path.join(BUILD, 'sandPileCrossCode-liggghts')
 COEFFS = 'constant/greenSandCoefficients'
-
-
-def clone(dst):
-    if os.path.exists(dst):
-        shutil.rmtree(dst)
-    shutil.copytree(CASE, dst, ignore=lambda d, e: [
-        x for x in e if os.path.samefile(d, CASE) and V.is_output(x)])
 
 
 def value(case, dict_file, entry):
@@ -202,7 +195,7 @@ def main():
     ours = {}
     for k in SEEDS:
         folder = '%s-seed%d' % (OURS, k)
-        clone(folder)
+        V.clone('sandPile', os.path.basename(folder), CASES, BUILD)
         for contact in ('particleParticle', 'particleWall'):
             V.set_entry(folder, COEFFS, contact + '/cohesionEnergy', 0)
             # The rolling torque against the tangential spin only, as cdt

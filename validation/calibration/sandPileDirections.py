@@ -17,7 +17,6 @@ angle is printed, not asserted. Each change must exceed 1.5 mm, about
 run/calibration/README.md.
 """
 import os
-import shutil
 import subprocess
 import sys
 import time
@@ -26,7 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, '..', 'verification'))
 import verification as V  # noqa: E402
 
-CASE = os.path.join(V.ROOT, 'run', 'calibration', 'sandPile')
+CASES = os.path.join(V.ROOT, 'run', 'calibration')
 BUILD = os.path.join(V.ROOT, 'validation', 'build', 'calibration',
                      'sandPileDirections')
 COEFFS = 'constant/greenSandCoefficients'
@@ -42,11 +41,7 @@ DIRECTIONS = [
 
 
 def pour(name, entry, value):
-    folder = os.path.join(BUILD, name)
-    if os.path.exists(folder):
-        shutil.rmtree(folder)
-    shutil.copytree(CASE, folder, ignore=lambda d, e: [
-        x for x in e if os.path.samefile(d, CASE) and V.is_output(x)])
+    folder = V.clone('sandPile', name, CASES, BUILD)
     V.set_entry(folder, COEFFS, entry, value)
     return folder
 

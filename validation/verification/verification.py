@@ -32,12 +32,13 @@ def is_output(entry):
         return False
 
 
-def clone(case, name=None):
-    """Copy run/verification/<case> (set-up only) to the build folder."""
-    dst = os.path.join(BUILD, name or case)
+def clone(case, name=None, cases=CASES, build=BUILD):
+    """Copy <cases>/<case> (run/verification/<case> unless told; set-up
+    only) to <build>/<name> (the build folder unless told)."""
+    dst = os.path.join(build, name or case)
     if os.path.exists(dst):
         shutil.rmtree(dst)
-    src = os.path.join(CASES, case)
+    src = os.path.join(cases, case)
     os.makedirs(dst)
     for entry in os.listdir(src):
         if is_output(entry):
