@@ -18,6 +18,7 @@ Description
 #include "GreenSandWall.H"
 #include "ParticleHistory.H"
 #include "PileProfile.H"
+#include "AnalyticWalls.H"
 #include "ShotSlotInjection.H"
 #include "VentInteraction.H"
 
@@ -28,6 +29,7 @@ makeWallModelType(GreenSandWall, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(ParticleHistory, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(CavityMass, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(PileProfile, basicKinematicCollidingCloud);
+makeCloudFunctionObjectType(AnalyticWalls, basicKinematicCollidingCloud);
 makeInjectionModelType(ShotSlotInjection, basicKinematicCollidingCloud);
 makePatchInteractionModelType(VentInteraction, basicKinematicCollidingCloud);
 

@@ -26,7 +26,9 @@ Foam::GreenSandWall<CloudType>::GreenSandWall
             greenSandCoefficients::readContact(this->coeffDict())
         )
     ),
-    sharpParams_(params_)
+    sharpParams_(params_),
+    analyticWallsFound_(false),
+    analyticWalls_()
 {
     sharpParams_.cohesionEnergy = 0;
 
@@ -91,6 +93,122 @@ void Foam::GreenSandWall<CloudType>::evaluateSite
 }
 
 
+template<class CloudType>
+const Foam::List
+<
+    typename Foam::GreenSandWall<CloudType>::analyticWallsType*
+>&
+Foam::GreenSandWall<CloudType>::analyticWallSets() const
+{
+    if (!analyticWallsFound_)
+    {
+        // The function objects are the cloud's; the walls they own are
+        // moved by them and loaded here
+        auto& functions = const_cast<CloudType&>(this->owner()).functions();
+        DynamicList<analyticWallsType*> sets;
+        forAll(functions, i)
+        {
+            analyticWallsType* s =
+                dynamic_cast<analyticWallsType*>(&functions[i]);
+            if (s)
+            {
+                sets.append(s);
+            }
+        }
+        analyticWalls_.transfer(sets);
+        analyticWallsFound_ = true;
+    }
+    return analyticWalls_;
+}
+
+
+template<class CloudType>
+void Foam::GreenSandWall<CloudType>::evaluateAnalyticWall
+(
+    typename CloudType::parcelType& p,
+    analyticWall& wall,
+    const scalar t
+) const
+{
+    point site;
+    vector siteVelocity;
+    if (!wall.nearest(p.position(), pREff(p), t, site, siteVelocity))
+    {
+        return;
+    }
+
+    if (!wall.parametersSet())
+    {
+        if (wall.particleWall().empty())
+        {
+            wall.setParameters(params_);
+        }
+        else
+        {
+            dictionary coeffs(this->coeffDict());
+            coeffs.merge(wall.particleWall());
+            wall.setParameters
+            (
+                contactLaw::makeContactParameters
+                (
+                    greenSandCoefficients::readMaterial
+                    (
+                        this->owner().constProps().dict()
+                    ),
+                    greenSandCoefficients::readMaterial(coeffs),
+                    greenSandCoefficients::readContact(coeffs)
+                )
+            );
+            greenSandCoefficients::report
+            (
+                "particle-wall " + wall.name(),
+                wall.parameters()
+            );
+        }
+    }
+
+    // A wall given by formula really moves: all of its velocity counts
+    const contactLaw::contactGeometry g =
+        contactLaw::wallGeometry
+        (
+            contactBody(p),
+            toContact(site),
+            toContact(siteVelocity)
+        );
+
+    if (!g.touching())
+    {
+        return;
+    }
+
+    vector& record =
+        p.collisionRecords().matchWallRecord
+        (
+            site - p.position(),
+            pREff(p)
+        ).collisionData();
+
+    contactLaw::vec3 history = toContact(record);
+
+    const contactLaw::contactForces f =
+        contactLaw::greenSandContact
+        (
+            g,
+            wall.parameters(),
+            history,
+            this->owner().mesh().time().deltaTValue()
+        );
+
+    record = toFoam(history);
+
+    const vector force(toFoam(f.forceOnI));
+    const vector torque(toFoam(f.torqueOnI));
+    p.f() += force;
+    p.torque() += torque;
+    wall.addContact(p.position(), force, torque);
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
@@ -141,6 +259,21 @@ void Foam::GreenSandWall<CloudType>::evaluateWall
             sharpSiteData[sitei],
             sharpParams_
         );
+    }
+
+    const List<analyticWallsType*>& sets = analyticWallSets();
+    if (sets.size())
+    {
+        // Within the collision sub-cycle the time is the sub-step's
+        const scalar t = this->owner().mesh().time().value();
+        for (analyticWallsType* set : sets)
+        {
+            set->noteSubStep(t);
+            for (analyticWall& wall : set->walls())
+            {
+                evaluateAnalyticWall(p, wall, t);
+            }
+        }
     }
 }
 

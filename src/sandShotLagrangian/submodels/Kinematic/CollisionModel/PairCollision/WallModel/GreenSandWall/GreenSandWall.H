@@ -17,6 +17,11 @@ Description
     boundary condition; the normal part is air through a porous wall). The
     tangential overlap is kept in the parcel's wall collision records.
 
+    Beside the mesh walls it touches the moving walls given by formula of
+    any analyticWalls cloud function object (the testers' lids, rings and
+    moulds), each with the coefficients here or its own particleWall
+    overrides; their reactions go back to the walls' loads.
+
     Sharp sites (edges, corners) get no cohesion, as in OpenFOAM's
     WallSpringSliderDashpot, so that a particle on an edge is not glued
     twice. The particle material is read from constantProperties.
@@ -46,6 +51,7 @@ SourceFiles
 
 #include "WallModel.H"
 #include "contactCoefficients.H"
+#include "AnalyticWalls.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -65,6 +71,13 @@ class GreenSandWall
         //- The same without cohesion, for sharp (edge) sites
         contactLaw::contactParameters sharpParams_;
 
+        typedef AnalyticWalls<typename CloudType::kinematicCloudType>
+            analyticWallsType;
+
+        //- The cloud's analyticWalls function objects, found on first use
+        mutable bool analyticWallsFound_;
+        mutable List<analyticWallsType*> analyticWalls_;
+
 
     // Private Member Functions
 
@@ -75,6 +88,17 @@ class GreenSandWall
             const point& site,
             const WallSiteData<vector>& data,
             const contactLaw::contactParameters& params
+        ) const;
+
+        //- The cloud's analyticWalls function objects
+        const List<analyticWallsType*>& analyticWallSets() const;
+
+        //- Contact with one wall given by formula, at time t
+        void evaluateAnalyticWall
+        (
+            typename CloudType::parcelType& p,
+            analyticWall& wall,
+            const scalar t
         ) const;
 
 

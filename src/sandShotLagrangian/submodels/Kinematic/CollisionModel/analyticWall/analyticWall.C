@@ -1,0 +1,364 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+\*---------------------------------------------------------------------------*/
+
+#include "analyticWall.H"
+
+// * * * * * * * * * * * * * * * * Local Functions  * * * * * * * * * * * * * //
+
+namespace
+{
+
+Foam::vector unitVector
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key
+)
+{
+    const Foam::vector v(dict.get<Foam::vector>(key));
+    if (Foam::mag(v) < Foam::SMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry " << key << " in " << dict.name()
+            << " must be a non-zero vector" << Foam::nl
+            << Foam::exit(Foam::FatalIOError);
+    }
+    return v/Foam::mag(v);
+}
+
+
+Foam::scalar positive
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key
+)
+{
+    const Foam::scalar x(dict.get<Foam::scalar>(key));
+    if (x <= 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry " << key << " = " << x << " in " << dict.name()
+            << " must be positive" << Foam::nl
+            << Foam::exit(Foam::FatalIOError);
+    }
+    return x;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::analyticWall::analyticWall(const word& name, const dictionary& dict)
+:
+    name_(name),
+    shape_(shapeType::plane),
+    origin_(dict.get<point>("origin")),
+    direction_(Zero),
+    radius_(0),
+    sandInside_(true),
+    length_(0),
+    velocity_(Zero),
+    translationStart_(0),
+    translationEnd_(VGREAT),
+    rotates_(false),
+    rotationOrigin_(Zero),
+    rotationAxis_(Zero),
+    omega_(0),
+    rotationStart_(0),
+    servoLoad_(),
+    servoMaxSpeed_(0),
+    servoGain_(-1),
+    servoDisplacement_(0),
+    servoSpeed_(0),
+    servoTime_(0),
+    particleWall_(dict.subOrEmptyDict("particleWall")),
+    parametersSet_(false),
+    parameters_(),
+    force_(Zero),
+    torque_(Zero),
+    load_(0),
+    contacts_(0)
+{
+    const word shape(dict.get<word>("shape"));
+    if (shape == "plane")
+    {
+        shape_ = shapeType::plane;
+        direction_ = unitVector(dict, "normal");
+    }
+    else if (shape == "cylinder")
+    {
+        shape_ = shapeType::cylinder;
+        direction_ = unitVector(dict, "axis");
+        radius_ = positive(dict, "radius");
+        length_ = positive(dict, "length");
+        const word sand(dict.get<word>("sand"));
+        if (sand != "inside" && sand != "outside")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry sand " << sand << " in " << dict.name()
+                << " must be inside or outside" << nl << exit(FatalIOError);
+        }
+        sandInside_ = (sand == "inside");
+    }
+    else
+    {
+        FatalIOErrorInFunction(dict)
+            << "Unknown shape " << shape << " for wall " << name << " in "
+            << dict.name() << "; valid shapes: plane cylinder" << nl
+            << exit(FatalIOError);
+    }
+
+    if (dict.found("translation"))
+    {
+        const dictionary& d = dict.subDict("translation");
+        velocity_ = d.get<vector>("velocity");
+        translationStart_ = d.getOrDefault<scalar>("start", 0);
+        translationEnd_ = d.getOrDefault<scalar>("end", VGREAT);
+        if (translationEnd_ <= translationStart_)
+        {
+            FatalIOErrorInFunction(d)
+                << "Entry end = " << translationEnd_ << " in " << d.name()
+                << " must be after start = " << translationStart_ << nl
+                << exit(FatalIOError);
+        }
+    }
+
+    if (dict.found("rotation"))
+    {
+        const dictionary& d = dict.subDict("rotation");
+        rotates_ = true;
+        rotationOrigin_ = d.get<point>("origin");
+        rotationAxis_ = unitVector(d, "axis");
+        omega_ = d.get<scalar>("omega");
+        rotationStart_ = d.getOrDefault<scalar>("start", 0);
+
+        // Turning must leave the surface in place: about the plane's
+        // normal, or about the cylinder's own axis
+        const vector offset(rotationOrigin_ - origin_);
+        const bool aligned = mag(rotationAxis_ ^ direction_) < 1e-6;
+        const bool onAxis =
+            shape_ == shapeType::plane
+         || mag(offset - (offset & direction_)*direction_) < 1e-9;
+        if (!aligned || !onAxis)
+        {
+            FatalIOErrorInFunction(d)
+                << "The rotation of wall " << name << " in " << d.name()
+                << " must be about "
+                << (shape_ == shapeType::plane
+                    ? "the plane's normal" : "the cylinder's axis")
+                << " (entries axis and origin), so that the surface stays"
+                << " in place" << nl << exit(FatalIOError);
+        }
+    }
+
+    if (dict.found("servo"))
+    {
+        const dictionary& d = dict.subDict("servo");
+        if (shape_ != shapeType::plane)
+        {
+            FatalIOErrorInFunction(d)
+                << "A servo (" << d.name() << ") moves a plane along its "
+                << "normal; wall " << name << " is a cylinder" << nl
+                << exit(FatalIOError);
+        }
+        if (dict.found("translation"))
+        {
+            FatalIOErrorInFunction(d)
+                << "Wall " << name << " has both a servo and a translation"
+                << " in " << dict.name() << "; give one" << nl
+                << exit(FatalIOError);
+        }
+        servoLoad_ = Function1<scalar>::New("load", d);
+        servoMaxSpeed_ = positive(d, "maxSpeed");
+        if (d.found("gain"))
+        {
+            servoGain_ = positive(d, "gain");
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::vector Foam::analyticWall::translation(const scalar t) const
+{
+    const scalar moving =
+        max(min(t, translationEnd_) - translationStart_, scalar(0));
+    return moving*velocity_;
+}
+
+
+Foam::scalar Foam::analyticWall::servoDisplacement(const scalar t) const
+{
+    if (!hasServo())
+    {
+        return 0;
+    }
+    return servoDisplacement_ + servoSpeed_*(t - servoTime_);
+}
+
+
+Foam::vector Foam::analyticWall::velocityAt
+(
+    const point& x,
+    const scalar t
+) const
+{
+    vector u(Zero);
+    if (t > translationStart_ && t <= translationEnd_)
+    {
+        u += velocity_;
+    }
+    if (hasServo())
+    {
+        u += servoSpeed_*direction_;
+    }
+    if (rotates_ && t > rotationStart_)
+    {
+        u += omega_*(rotationAxis_ ^ (x - rotationOrigin_));
+    }
+    return u;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+bool Foam::analyticWall::nearest
+(
+    const point& x,
+    const scalar r,
+    const scalar t,
+    point& site,
+    vector& siteVelocity
+) const
+{
+    const point o(origin_ + translation(t) + servoDisplacement(t)*direction_);
+    const vector dx(x - o);
+
+    if (shape_ == shapeType::plane)
+    {
+        // Distance on the sand's side. A centre behind the plane cannot be
+        // told from one in front by the wall kernel (it takes the normal
+        // from the site to the centre), so it is not touched: the servo's
+        // speed limit keeps the plane from overrunning a particle
+        const scalar distance = dx & direction_;
+        if (distance >= r || distance <= 0)
+        {
+            return false;
+        }
+        site = x - distance*direction_;
+    }
+    else
+    {
+        const scalar along = dx & direction_;
+        if (along < 0 || along > length_)
+        {
+            return false;
+        }
+        const vector radial(dx - along*direction_);
+        const scalar rho = mag(radial);
+        const scalar gap = sandInside_ ? radius_ - rho : rho - radius_;
+        if (gap >= r || rho < SMALL)
+        {
+            return false;
+        }
+        site = o + along*direction_ + radius_/rho*radial;
+    }
+
+    siteVelocity = velocityAt(site, t);
+    return true;
+}
+
+
+Foam::point Foam::analyticWall::torqueOrigin() const
+{
+    return rotates_ ? rotationOrigin_ : origin_;
+}
+
+
+Foam::vector Foam::analyticWall::torqueAxis() const
+{
+    return rotates_ ? rotationAxis_ : direction_;
+}
+
+
+void Foam::analyticWall::addContact
+(
+    const point& particleCentre,
+    const vector& forceOnParticle,
+    const vector& torqueOnParticle
+)
+{
+    // Newton's third law: the wall gets minus the particle's momentum and
+    // angular momentum (about the torque origin) from this contact
+    force_ -= forceOnParticle;
+    torque_ -=
+        ((particleCentre - torqueOrigin()) ^ forceOnParticle)
+      + torqueOnParticle;
+    // The normal load: the sand pushing the wall back along -normal
+    // (for a cylinder: outward for sand inside)
+    if (shape_ == shapeType::plane)
+    {
+        load_ += forceOnParticle & direction_;
+    }
+    else
+    {
+        load_ += mag(forceOnParticle - (forceOnParticle & direction_)*direction_);
+    }
+    ++contacts_;
+}
+
+
+void Foam::analyticWall::resetLoads()
+{
+    force_ = Zero;
+    torque_ = Zero;
+    load_ = 0;
+    contacts_ = 0;
+}
+
+
+Foam::scalar Foam::analyticWall::targetLoad(const scalar t) const
+{
+    return hasServo() ? servoLoad_->value(t) : 0;
+}
+
+
+void Foam::analyticWall::advanceServo(const scalar t, const scalar meanLoad)
+{
+    if (!hasServo())
+    {
+        return;
+    }
+    servoDisplacement_ = servoDisplacement(t);
+    servoTime_ = t;
+
+    const scalar target = targetLoad(t);
+    const scalar gain =
+        servoGain_ > 0 ? servoGain_ : servoMaxSpeed_/max(target, SMALL);
+    servoSpeed_ =
+        max(min(gain*(target - meanLoad), servoMaxSpeed_), -servoMaxSpeed_);
+}
+
+
+void Foam::analyticWall::setServoState
+(
+    const scalar s,
+    const scalar v,
+    const scalar t
+)
+{
+    servoDisplacement_ = s;
+    servoSpeed_ = v;
+    servoTime_ = t;
+}
+
+
+Foam::scalar Foam::analyticWall::displacement(const scalar t) const
+{
+    return (translation(t) & direction_) + servoDisplacement(t);
+}
+
+
+// ************************************************************************* //

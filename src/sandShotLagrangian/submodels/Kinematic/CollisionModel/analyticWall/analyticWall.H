@@ -1,0 +1,235 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Class
+    Foam::analyticWall
+
+Description
+    A wall of the calibration testers that is not a mesh patch, because it
+    moves: the ring shear tester's turning ring and its load-controlled lid,
+    the slump test's lifted mould. A plane or a cylinder, given by formula,
+    that greenSandWall touches with the particle-wall law like a mesh wall
+    (same kernel, same tangential records), with its own optional
+    coefficient overrides (particleWall: e.g. a rough floor that stands in
+    for the tester's bars).
+
+    Shapes
+    - plane:    origin, normal (unit, pointing into the sand); infinite.
+    - cylinder: origin (on the axis), axis (unit), radius, sand inside or
+                outside, and the extent along the axis from the origin,
+                length (the mould's height); a particle beyond its ends
+                does not touch it (the rim is not modelled).
+
+    Motions (any combination, each from its start time)
+    - translation { velocity (vx vy vz); start 0.5; end 1; }
+    - rotation    { origin (x y z); axis (0 0 1); omega 2; start 0; }
+      about an axis along the plane's normal or the cylinder's axis, so the
+      surface stays in place and only its velocity changes;
+    - servo (plane)  { load table (...); maxSpeed 0.05; gain 0.01; }
+      moves the plane along its normal so that the normal load of the sand
+      on it follows the load table [N]: speed = gain*(target - load),
+      limited to maxSpeed, set once a fluid step from the mean load of the
+      step's collision sub-steps (default gain: maxSpeed/target, full speed
+      on an unloaded plane). Kinematic: the plane has no mass.
+
+    The loads (force and torque of the sand on the wall, summed over the
+    sub-steps of a step and over processors) are collected here; the
+    analyticWalls cloud function object that owns the walls averages,
+    moves, writes and restarts them.
+
+SourceFiles
+    analyticWall.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef analyticWall_H
+#define analyticWall_H
+
+#include "dictionary.H"
+#include "Function1.H"
+#include "point.H"
+#include "autoPtr.H"
+#include "contactCoefficients.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+class analyticWall
+{
+public:
+
+    enum class shapeType { plane, cylinder };
+
+private:
+
+    // Private data
+
+        word name_;
+
+        shapeType shape_;
+
+        //- Plane: a point on it; cylinder: a point on the axis [m]
+        point origin_;
+
+        //- Plane: unit normal into the sand; cylinder: unit axis
+        vector direction_;
+
+        //- Cylinder radius [m]
+        scalar radius_;
+
+        //- Cylinder: the sand is inside
+        bool sandInside_;
+
+        //- Cylinder: extent along the axis from the origin [m]
+        scalar length_;
+
+        // Translation
+        vector velocity_;
+        scalar translationStart_;
+        scalar translationEnd_;
+
+        // Rotation
+        bool rotates_;
+        point rotationOrigin_;
+        vector rotationAxis_;
+        scalar omega_;
+        scalar rotationStart_;
+
+        // Servo
+        autoPtr<Function1<scalar>> servoLoad_;
+        scalar servoMaxSpeed_;
+        scalar servoGain_;
+
+        //- Servo displacement along the normal at servoTime_ [m]
+        scalar servoDisplacement_;
+
+        //- Servo speed along the normal, held over the step [m/s]
+        scalar servoSpeed_;
+
+        //- Time of servoDisplacement_ [s]
+        scalar servoTime_;
+
+        //- The particle-wall coefficient overrides of this wall
+        dictionary particleWall_;
+
+        //- The contact parameters, set by greenSandWall on first use
+        bool parametersSet_;
+        contactLaw::contactParameters parameters_;
+
+        // Loads of the sand on the wall, summed since the last reset
+        vector force_;
+        vector torque_;
+        scalar load_;
+        label contacts_;
+
+
+    // Private Member Functions
+
+        //- Translation since the start [m] at time t
+        vector translation(const scalar t) const;
+
+        //- Servo displacement along the normal at time t [m]
+        scalar servoDisplacement(const scalar t) const;
+
+        //- The wall's surface velocity at x, time t
+        vector velocityAt(const point& x, const scalar t) const;
+
+
+public:
+
+    // Constructors
+
+        //- Construct from its dictionary; FatalIOError naming the keyword
+        //  for a bad entry
+        analyticWall(const word& name, const dictionary& dict);
+
+
+    // Member Functions
+
+        const word& name() const { return name_; }
+
+        shapeType shape() const { return shape_; }
+
+        bool hasServo() const { return servoLoad_.valid(); }
+
+        //- The nearest point of the wall to a sphere of radius r at x at
+        //  time t, and the wall's velocity there; false when the sphere is
+        //  farther than r from the wall (or beside a cylinder's ends)
+        bool nearest
+        (
+            const point& x,
+            const scalar r,
+            const scalar t,
+            point& site,
+            vector& siteVelocity
+        ) const;
+
+        //- Axis that torques are taken about: the rotation's, or the
+        //  wall's own (plane: through the origin along the normal)
+        point torqueOrigin() const;
+        vector torqueAxis() const;
+
+        //- The wall's own coefficient overrides (may be empty)
+        const dictionary& particleWall() const { return particleWall_; }
+
+        bool parametersSet() const { return parametersSet_; }
+
+        const contactLaw::contactParameters& parameters() const
+        {
+            return parameters_;
+        }
+
+        void setParameters(const contactLaw::contactParameters& p)
+        {
+            parameters_ = p;
+            parametersSet_ = true;
+        }
+
+        //- Add the reaction of one contact: the force and the torque
+        //  (about the particle centre) that the wall gave the particle
+        void addContact
+        (
+            const point& particleCentre,
+            const vector& forceOnParticle,
+            const vector& torqueOnParticle
+        );
+
+        //- Sums since the last reset (this processor)
+        const vector& force() const { return force_; }
+        const vector& torque() const { return torque_; }
+        scalar load() const { return load_; }
+        label contacts() const { return contacts_; }
+
+        void resetLoads();
+
+        //- Servo: the target load at time t [N]
+        scalar targetLoad(const scalar t) const;
+
+        //- Servo: advance the displacement to time t and set the speed for
+        //  the next step from the mean normal load of the step just done
+        void advanceServo(const scalar t, const scalar meanLoad);
+
+        //- Servo state, for restarts
+        scalar servoDisplacementNow() const { return servoDisplacement_; }
+        scalar servoSpeed() const { return servoSpeed_; }
+        void setServoState(const scalar s, const scalar v, const scalar t);
+
+        //- The wall's position along its normal/axis since time 0 [m]
+        scalar displacement(const scalar t) const;
+
+        //- The wall's normal (plane) or axis (cylinder)
+        const vector& direction() const { return direction_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
