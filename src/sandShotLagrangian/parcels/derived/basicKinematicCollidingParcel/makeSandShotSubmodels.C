@@ -6,8 +6,8 @@ Description
     OpenFOAM's basicKinematicCollidingCloud: the green-sand contact law for
     particle-particle (greenSandPair) and particle-wall (greenSandWall)
     contacts, the shot-slot injection (shotSlotInjection), the vents'
-    patch interaction (ventInteraction) and the particleHistory, cavityMass
-    and pileProfile cloud function objects.
+    patch interaction (ventInteraction) and the particleHistory, cavityMass,
+    pileProfile, analyticWalls and ringShear cloud function objects.
 
 \*---------------------------------------------------------------------------*/
 
@@ -19,6 +19,7 @@ Description
 #include "ParticleHistory.H"
 #include "PileProfile.H"
 #include "AnalyticWalls.H"
+#include "RingShear.H"
 #include "ShotSlotInjection.H"
 #include "VentInteraction.H"
 
@@ -30,6 +31,7 @@ makeCloudFunctionObjectType(ParticleHistory, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(CavityMass, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(PileProfile, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(AnalyticWalls, basicKinematicCollidingCloud);
+makeCloudFunctionObjectType(RingShear, basicKinematicCollidingCloud);
 makeInjectionModelType(ShotSlotInjection, basicKinematicCollidingCloud);
 makePatchInteractionModelType(VentInteraction, basicKinematicCollidingCloud);
 

@@ -122,6 +122,13 @@ private:
         void openFiles();
 
 
+protected:
+
+    //- Nothing to write at write times: the walls' state is kept in the cloud's output properties
+    virtual void write()
+    {}
+
+
 public:
 
     //- Runtime type information

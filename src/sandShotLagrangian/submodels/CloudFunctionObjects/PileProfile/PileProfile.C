@@ -37,6 +37,10 @@ void Foam::PileProfile<CloudType>::checkCoeffs() const
     {
         bad("baseHeight", "must be positive");
     }
+    if (dict.found("slumpFrom") && slumpFrom_ < 0)
+    {
+        bad("slumpFrom", "must not be negative");
+    }
     if (dict.found("maxSpeed") && maxSpeed_ <= 0)
     {
         bad("maxSpeed", "must be positive");
@@ -187,8 +191,17 @@ void Foam::PileProfile<CloudType>::openFile()
     {
         os  << ", particles slower than " << maxSpeed_ << " m/s";
     }
+    if (slumpFrom_ >= 0)
+    {
+        os  << "; slump test, the mould lifted at " << slumpFrom_ << " s";
+    }
     os  << nl
-        << "# t particles height_m baseRadius_m angleOfRepose_deg" << nl;
+        << "# t particles height_m baseRadius_m angleOfRepose_deg";
+    if (slumpFrom_ >= 0)
+    {
+        os  << " slump_m spread_m";
+    }
+    os  << nl;
 }
 
 
@@ -246,6 +259,11 @@ Foam::PileProfile<CloudType>::PileProfile
     maxSpeed_(this->coeffDict().template getOrDefault<scalar>("maxSpeed", -1)),
     interval_(this->coeffDict().template getOrDefault<label>("interval", 100)),
     stepsSinceLine_(0),
+    slumpFrom_
+    (
+        this->coeffDict().template getOrDefault<scalar>("slumpFrom", -1)
+    ),
+    initialHeight_(this->template getModelProperty<scalar>("initialHeight", -1)),
     filePtr_()
 {
     checkCoeffs();
@@ -265,6 +283,8 @@ Foam::PileProfile<CloudType>::PileProfile(const PileProfile<CloudType>& pp)
     maxSpeed_(pp.maxSpeed_),
     interval_(pp.interval_),
     stepsSinceLine_(0),
+    slumpFrom_(pp.slumpFrom_),
+    initialHeight_(pp.initialHeight_),
     filePtr_()
 {}
 
@@ -278,7 +298,12 @@ void Foam::PileProfile<CloudType>::postEvolve()
     const bool last =
         time.value() + 0.5*time.deltaTValue() >= time.endTime().value();
 
-    if (++stepsSinceLine_ >= interval_ || last)
+    // The slump test's initial height: the filled mould as it lifts
+    const bool slumpStarts =
+        slumpFrom_ >= 0 && initialHeight_ < 0
+     && time.value() + 0.5*time.deltaTValue() >= slumpFrom_;
+
+    if (++stepsSinceLine_ >= interval_ || last || slumpStarts)
     {
         stepsSinceLine_ = 0;
 
@@ -287,17 +312,36 @@ void Foam::PileProfile<CloudType>::postEvolve()
         const scalarList h(profile(nParticles, dMax));
         const pileShape s(shape(h, nParticles, dMax));
 
+        if (slumpStarts)
+        {
+            initialHeight_ = s.height;
+            this->setModelProperty("initialHeight", initialHeight_);
+        }
+        const bool slumping = slumpFrom_ >= 0 && initialHeight_ >= 0;
+
         Info<< "pileProfile: t = " << time.value() << " s, particles = "
             << s.particles << ", height = " << s.height
             << " m, base radius = " << s.baseRadius
-            << " m, angle of repose = " << s.angle << " deg" << endl;
+            << " m, angle of repose = " << s.angle << " deg";
+        if (slumping)
+        {
+            Info<< ", slump = " << initialHeight_ - s.height
+                << " m, spread = " << 2*s.baseRadius << " m";
+        }
+        Info<< endl;
 
         if (Pstream::master())
         {
             openFile();
             OFstream& os = filePtr_();
             os  << time.value() << ' ' << s.particles << ' ' << s.height
-                << ' ' << s.baseRadius << ' ' << s.angle << nl;
+                << ' ' << s.baseRadius << ' ' << s.angle;
+            if (slumpFrom_ >= 0)
+            {
+                os  << ' ' << (slumping ? initialHeight_ - s.height : 0)
+                    << ' ' << 2*s.baseRadius;
+            }
+            os  << nl;
             os.flush();
         }
     }

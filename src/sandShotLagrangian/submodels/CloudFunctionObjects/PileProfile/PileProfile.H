@@ -29,6 +29,10 @@ Description
       the flank, without the rounded apex and the toe).
     With maxSpeed, only particles slower than it count: the falling stream
     of a pour is not the pile.
+    With slumpFrom (the slump test, run/calibration/slump: the time the
+    mould starts to lift), the height at that time is the initial height,
+    and each line also gives the slump (initial height - height) and the
+    spread diameter (2 base radius).
 
     Every interval steps it writes one line to
 
@@ -54,6 +58,7 @@ Usage
             baseHeight  0.006;          // optional, default 1.5 d [m]
             maxSpeed    0.5;            // optional, default: all [m/s]
             interval    100;            // optional: steps between lines
+            slumpFrom   0.3;            // optional: mould lifted at [s]
         }
     }
     \endverbatim
@@ -122,6 +127,11 @@ private:
 
         //- Steps since the last line
         label stepsSinceLine_;
+
+        //- Slump test: the time the mould lifts [s] (<0: not a slump test),
+        //  and the height then [m] (<0: not yet reached; kept for restarts)
+        scalar slumpFrom_;
+        scalar initialHeight_;
 
         //- Output file (master only)
         autoPtr<OFstream> filePtr_;

@@ -335,8 +335,10 @@ void Foam::analyticWall::advanceServo(const scalar t, const scalar meanLoad)
     servoTime_ = t;
 
     const scalar target = targetLoad(t);
+    // Default: full speed when 20 % off the target (a lower gain lags
+    // behind a sand that compacts as it shears)
     const scalar gain =
-        servoGain_ > 0 ? servoGain_ : servoMaxSpeed_/max(target, SMALL);
+        servoGain_ > 0 ? servoGain_ : servoMaxSpeed_/max(0.2*target, SMALL);
     servoSpeed_ =
         max(min(gain*(target - meanLoad), servoMaxSpeed_), -servoMaxSpeed_);
 }

@@ -29,8 +29,10 @@ Description
       moves the plane along its normal so that the normal load of the sand
       on it follows the load table [N]: speed = gain*(target - load),
       limited to maxSpeed, set once a fluid step from the mean load of the
-      step's collision sub-steps (default gain: maxSpeed/target, full speed
-      on an unloaded plane). Kinematic: the plane has no mass.
+      step's collision sub-steps (default gain: maxSpeed/(0.2 target),
+      full speed when the load is 20 % off). Kinematic: the plane has no
+      mass. Stable while gain*(stiffness of the sand under it)*deltaT < 1;
+      the file of analyticWalls shows the load against its target.
 
     The loads (force and torque of the sand on the wall, summed over the
     sub-steps of a step and over processors) are collected here; the

@@ -1,0 +1,162 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Class
+    Foam::RingShear
+
+Group
+    grpLagrangianIntermediateFunctionObjects
+
+Description
+    The observables of a ring shear test (run/calibration/ringShear): an
+    annular cell of sand between innerRadius and outerRadius under a lid
+    that carries the normal load, the ring below turning. From the lid, a
+    wall of an analyticWalls function object listed before this one:
+    - normal stress  sigma = (normal load)/(pi (Ro^2 - Ri^2));
+    - shear stress   tau = 3 |T|/(2 pi (Ro^3 - Ri^3)), T the torque of the
+      sand on the lid about its axis (tau uniform over the annulus);
+    - for each stage (a time window (start end) after the shear has become
+      steady at one normal load) the means of sigma and tau; at the end of
+      the run the yield locus tau = c + sigma tan(phi) fitted to them by
+      least squares: the friction angle phi and the cohesion intercept c.
+    Writes postProcessing/lagrangian/<cloud>/<name>/<startTime>/ringShear.dat
+    (t, sigma, tau; every interval steps) and, at the end, yieldLocus.dat
+    (a line a stage, the fit in the header); the last `ringShear:` line of
+    the log is the run's summary. The stage sums are kept for restarts.
+
+Usage
+    \verbatim
+    cloudFunctions
+    {
+        tester { type analyticWalls; ... walls { lid { ... } ... } }
+        shear
+        {
+            type        ringShear;
+            walls       tester;         // the analyticWalls above
+            lid         lid;            // its wall that carries the load
+            innerRadius 0.02;           // [m]
+            outerRadius 0.044;          // [m]
+            stages      ((0.3 0.5) (0.7 0.9) (1.1 1.3));  // [s]
+            interval    10;             // optional: steps between lines
+        }
+    }
+    \endverbatim
+
+SourceFiles
+    RingShear.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef RingShear_H
+#define RingShear_H
+
+#include "CloudFunctionObject.H"
+#include "AnalyticWalls.H"
+#include "OFstream.H"
+#include "Vector2D.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class CloudType>
+class RingShear
+:
+    public CloudFunctionObject<CloudType>
+{
+    // Private data
+
+        //- Name of the analyticWalls function object, and of its lid wall
+        word wallsName_;
+        word lidName_;
+
+        scalar innerRadius_;
+        scalar outerRadius_;
+
+        //- Averaging windows (start end) [s]
+        List<Vector2D<scalar>> stages_;
+
+        label interval_;
+        label stepsSinceLine_;
+
+        //- Sums over each stage: sigma, tau and steps (kept for restarts)
+        scalarList sigmaSum_;
+        scalarList tauSum_;
+        scalarList stageSteps_;
+
+        //- The lid, found on first use
+        AnalyticWalls<CloudType>* walls_;
+        label lid_;
+
+        autoPtr<OFstream> filePtr_;
+
+
+    // Private Member Functions
+
+        void checkCoeffs() const;
+
+        //- Find the analyticWalls function object and its lid
+        void findLid();
+
+        //- Fit the yield locus, write and report it
+        void writeYieldLocus() const;
+
+
+protected:
+
+    //- Nothing to write at write times: the stage sums are kept in the cloud's output properties
+    virtual void write()
+    {}
+
+
+public:
+
+    //- Runtime type information
+    TypeName("ringShear");
+
+
+    // Constructors
+
+        RingShear
+        (
+            const dictionary& dict,
+            CloudType& owner,
+            const word& modelName
+        );
+
+        RingShear(const RingShear<CloudType>& rs);
+
+        virtual autoPtr<CloudFunctionObject<CloudType>> clone() const
+        {
+            return autoPtr<CloudFunctionObject<CloudType>>
+            (
+                new RingShear<CloudType>(*this)
+            );
+        }
+
+
+    //- Destructor
+    virtual ~RingShear() = default;
+
+
+    // Member Functions
+
+        //- Read the lid's loads after the step; the yield locus at the end
+        virtual void postEvolve();
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "RingShear.C"
+#endif
+
+#endif
+
+// ************************************************************************* //
