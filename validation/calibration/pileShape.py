@@ -3,9 +3,9 @@ pileProfile cloud function object (src/sandShotLagrangian/submodels/
 CloudFunctionObjects/PileProfile): rings of binWidth around a vertical
 axis, cut into nSectors sectors; a ring-sector's surface is its highest
 particle top, a ring's height the mean over its sectors; height = the
-largest ring height, at the apex ring (the first such); base radius = outer
-edge of the last ring, outward from the apex without a gap, higher than
-baseHeight (1.5 d by default); angle of repose = atan(-slope) of the
+largest ring height, at the apex ring (the first such); base radius = where
+the profile, outward from the apex, falls below baseHeight (1.5 d by
+default), linear between the ring centres either side; angle of repose = atan(-slope) of the
 least-squares line through the rings between the apex and the base radius
 whose height lies in flank x the height. (maxSpeed, which leaves out the
 falling stream during a pour, does not enter: these are settled piles.) Used on
@@ -75,4 +75,10 @@ def shape(rings, bin_width, d_max, flank=(0.2, 0.8), base_height=None):
         det = n*srr - sr*sr
         if det > 0:
             angle = math.degrees(math.atan(-(n*srh - sr*sh)/det))
-    return height, n_base*bin_width, angle
+    # the base radius where the profile crosses h_base, linear between the
+    # centres of the last ring above it and the next (rings are coarse)
+    radius = n_base*bin_width
+    if apex < n_base < len(rings):
+        above, below = rings[n_base - 1], rings[n_base]
+        radius = (n_base - 0.5 + (above - h_base)/(above - below))*bin_width
+    return height, radius, angle

@@ -17,18 +17,10 @@ angle is printed, not asserted. Each change must exceed 1.5 mm, about
 run/calibration/README.md.
 """
 import os
-import subprocess
-import sys
-import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, '..', 'verification'))
-import verification as V  # noqa: E402
+import directions as D
+import verification as V
 
-CASES = os.path.join(V.ROOT, 'run', 'calibration')
-BUILD = os.path.join(V.ROOT, 'validation', 'build', 'calibration',
-                     'sandPileDirections')
-COEFFS = 'constant/greenSandCoefficients'
 RESULT = 'postProcessing/lagrangian/sandCloud/pile/0/pileProfile.dat'
 
 # (what, dictionary entry, low, high, smallest height gain [m])
@@ -40,35 +32,15 @@ DIRECTIONS = [
 ]
 
 
-def pour(name, entry, value):
-    folder = V.clone('sandPile', name, CASES, BUILD)
-    V.set_entry(folder, COEFFS, entry, value)
-    return folder
-
-
 def main():
     folders = []
     for what, entry, low, high, _ in DIRECTIONS:
         key = entry.split('/')[1]
-        folders += [pour('%s-%g' % (key, low), entry, low),
-                    pour('%s-%g' % (key, high), entry, high)]
-    running = []
-    for folder in folders:
-        while len([p for _, p in running if p.poll() is None]) >= 2:
-            time.sleep(2)
-        running.append((folder, subprocess.Popen(
-            ['./Allrun'], cwd=folder, stdout=subprocess.PIPE,
-            stderr=subprocess.STDOUT, text=True, errors='replace')))
-    shape = {}
-    for folder, proc in running:
-        out, _ = proc.communicate()
-        if proc.returncode:
-            sys.stdout.write(out[-3000:])
-            raise SystemExit('sandPileDirections: %s failed' % folder)
-        with open(os.path.join(folder, RESULT)) as f:
-            last = [line.split() for line in f
-                    if line.strip() and not line.startswith('#')][-1]
-        shape[folder] = [float(x) for x in last]
+        folders += [D.clone('sandPile', 'sandPileDirections',
+                            '%s-%g' % (key, v), [(entry, v)])
+                    for v in (low, high)]
+    D.run_all(folders, 'sandPileDirections')
+    shape = {f: D.data_lines(os.path.join(f, RESULT))[-1] for f in folders}
 
     V.header('Steeper pile: height gain [m] from the low to the high value')
     for k, (what, entry, low, high, gain) in enumerate(DIRECTIONS):

@@ -6,10 +6,11 @@
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-foreach(check sandPileDirections)
+# Each runs four cases two at a time: it takes both cores
+foreach(check sandPileDirections ringShearDirections slumpDirections)
     add_test(NAME calibration.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/calibration/${check}.py)
     set_tests_properties(calibration.${check} PROPERTIES
-        LABELS calibration TIMEOUT 2400 COST 150)
+        LABELS calibration TIMEOUT 2400 COST 150 PROCESSORS 2)
 endforeach()

@@ -10,6 +10,13 @@ sphere hits a wall at v = 1 m/s.
   (Hertz; Johnson, Contact Mechanics, 1985, sec. 11.1), within 2 %.
 - Damped, restitution e in {0.3, 0.6, 0.9}: rebound speed e v, within 2 %,
   particle-particle and particle-wall.
+- The same wall sphere against a wall given by formula (analyticWalls: a
+  plane 0.15 mm before the mesh wall, which the sphere then cannot reach):
+  at rest, restitution 1, the same Hertz duration and overlap; moving
+  towards the sphere at u = 0.5 m/s, restitution 0.6, a rebound of e times
+  the approach speed relative to the wall (Galilean invariance); and the
+  impulse of the sand on the wall, from the wall's own load file, equal to
+  the sphere's momentum change m (v0 - v1) (Newton's third law), within 2 %.
 """
 
 import math
@@ -17,6 +24,56 @@ import verification as V
 
 TOL = 0.02
 WALL_X = 0.03   # the wall the single sphere hits (system/blockMeshDict)
+PLANE_X = 0.02985   # the analytic plane before it [m]
+
+
+def with_plane(case, speed, restitution, motion=None):
+    """Add an analytic plane x = PLANE_X (normal -x) moving at speed in x
+    (or with the given motion entries)."""
+    props = case + '/constant/sandCloudProperties'
+    with open(props) as f:
+        text = f.read()
+    if motion is None:
+        motion = ('translation { velocity (%g 0 0); start 0; }' % speed
+                  if speed else '')
+    text = text.replace('cloudFunctions\n{', """cloudFunctions
+{
+    tester
+    {
+        type        analyticWalls;
+        interval    1;
+        walls
+        {
+            plane
+            {
+                shape   plane;
+                origin  (%g 0 0);
+                normal  (-1 0 0);
+                %s
+            }
+        }
+    }
+""" % (PLANE_X, motion), 1)
+    with open(props, 'w') as f:
+        f.write(text)
+    V.set_entry(case, V.CLOUD, V.WALL + 'restitution', restitution)
+
+
+def plane_lane(case, speed):
+    """Gap to the plane and velocity of the wall sphere; the wall's load."""
+    tracks = V.particle_history(case)
+    w = tracks[sorted(tracks)[2]]
+    R = 0.5*w[0][1]
+    lane = [(r[0], (PLANE_X + speed*r[0] - r[2]) - R, r[5]) for r in w]
+    loads = []
+    path = (case + '/postProcessing/lagrangian/sandCloud/tester/0/'
+            'plane.dat')
+    with open(path) as f:
+        for line in f:
+            if not line.startswith('#'):
+                c = line.split()
+                loads.append((float(c[0]), float(c[2])))
+    return R, lane, loads
 
 
 def lanes(case):
@@ -64,6 +121,29 @@ def main():
             v0, v1 = hist[0][2], hist[-1][2]
             V.check('%s e=%g rebound/impact speed' % (label, e),
                     -v1/v0, e, TOL)
+
+    V.header('Wall given by formula (analyticWalls plane)')
+    for speed, e in ((0, 1.0), (-0.5, 0.6)):
+        case = V.clone('normalImpact', 'normalImpact-plane%g' % speed)
+        with_plane(case, speed, e)
+        V.run(case)
+        R, lane, loads = plane_lane(case, speed)
+        label = 'plane at rest' if speed == 0 else 'plane moving at %g m/s' % speed
+        if speed == 0:
+            t0, t1, gmin = V.contact_interval([h[0] for h in lane],
+                                              [h[1] for h in lane])
+            v = abs(lane[0][2])
+            tc = 2.868*(mass**2/(R*Epw**2*v))**0.2
+            dmax = (15*mass*v**2/(16*math.sqrt(R)*Epw))**0.4
+            V.check(label + ' contact duration [s]', t1 - t0, tc, TOL)
+            V.check(label + ' maximum overlap [m]', -gmin, dmax, TOL)
+        v0, v1 = lane[0][2], lane[-1][2]
+        V.check('%s e=%g rebound/approach, wall frame'
+                % (label, e), -(v1 - speed)/(v0 - speed), e, TOL)
+        dt = loads[1][0] - loads[0][0]
+        impulse = sum(f for _, f in loads)*dt
+        V.check('%s impulse on the wall [N s]' % label, impulse,
+                mass*(v0 - v1), TOL)
 
     V.finish()
 

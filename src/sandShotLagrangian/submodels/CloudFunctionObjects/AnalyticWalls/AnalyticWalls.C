@@ -36,6 +36,10 @@ void Foam::AnalyticWalls<CloudType>::readWalls()
                     names[i] + "ServoDisplacement"
                 ),
                 this->template getModelProperty<scalar>(names[i] + "ServoSpeed"),
+                this->template getModelProperty<scalar>
+                (
+                    names[i] + "ServoIntegral"
+                ),
                 t
             );
         }
@@ -198,6 +202,11 @@ void Foam::AnalyticWalls<CloudType>::postEvolve()
                 w.servoDisplacementNow()
             );
             this->setModelProperty(w.name() + "ServoSpeed", w.servoSpeed());
+            this->setModelProperty
+            (
+                w.name() + "ServoIntegral",
+                w.servoIntegral()
+            );
         }
     }
 

@@ -143,7 +143,16 @@ Foam::PileProfile<CloudType>::shape
     const scalar hBase = baseHeight_ > 0 ? baseHeight_ : 1.5*dMax;
     label nBase = apex;
     while (nBase < h.size() && h[nBase] > hBase) ++nBase;
+
+    // Where the profile crosses hBase, linear between the centres of the
+    // last ring above it and the next: rings of a cluster are coarse
     s.baseRadius = nBase*binWidth_;
+    if (nBase > apex && nBase < h.size())
+    {
+        const scalar above = h[nBase - 1], below = h[nBase];
+        s.baseRadius =
+            (nBase - 0.5 + (above - hBase)/(above - below))*binWidth_;
+    }
 
     // Least squares h = a + b r over the flank: rings outward of the apex
     scalar n = 0, sr = 0, sh = 0, srr = 0, srh = 0;

@@ -19,10 +19,10 @@ Description
     that a lopsided pile is averaged, not enveloped. From the profile:
     - height: the largest h(r), at the apex ring (the first such ring; the
       innermost rings hold few particles, so a pile may dip at the axis);
-    - base radius: the outer edge of the last ring, counted outward from
-      the apex without a gap, whose h exceeds baseHeight (default 1.5
+    - base radius: where h(r) falls below baseHeight (default 1.5
       particle diameters: more than the one loose layer that rolls out
-      ahead of the toe);
+      ahead of the toe), outward from the apex, linear between the centres
+      of the last ring above it and the next;
     - angle of repose: atan of minus the slope of the least-squares line
       through the rings between the apex and the base radius whose h lies
       between flank[0] and flank[1] times the height (default 0.2 and 0.8:

@@ -69,6 +69,8 @@ Foam::analyticWall::analyticWall(const word& name, const dictionary& dict)
     servoLoad_(),
     servoMaxSpeed_(0),
     servoGain_(-1),
+    servoIntegralTime_(0.02),
+    servoIntegral_(0),
     servoDisplacement_(0),
     servoSpeed_(0),
     servoTime_(0),
@@ -174,6 +176,10 @@ Foam::analyticWall::analyticWall(const word& name, const dictionary& dict)
         if (d.found("gain"))
         {
             servoGain_ = positive(d, "gain");
+        }
+        if (d.found("integralTime"))
+        {
+            servoIntegralTime_ = positive(d, "integralTime");
         }
     }
 }
@@ -331,16 +337,26 @@ void Foam::analyticWall::advanceServo(const scalar t, const scalar meanLoad)
     {
         return;
     }
+    const scalar dt = t - servoTime_;
     servoDisplacement_ = servoDisplacement(t);
     servoTime_ = t;
 
     const scalar target = targetLoad(t);
-    // Default: full speed when 20 % off the target (a lower gain lags
-    // behind a sand that compacts as it shears)
     const scalar gain =
-        servoGain_ > 0 ? servoGain_ : servoMaxSpeed_/max(0.2*target, SMALL);
-    servoSpeed_ =
-        max(min(gain*(target - meanLoad), servoMaxSpeed_), -servoMaxSpeed_);
+        servoGain_ > 0 ? servoGain_ : servoMaxSpeed_/max(target, SMALL);
+    const scalar error = target - meanLoad;
+
+    // Integrate only while the proportional part leaves room: no wind-up
+    // while the plane comes down onto the sand at full speed
+    if (mag(gain*error) < servoMaxSpeed_)
+    {
+        servoIntegral_ += error*dt;
+    }
+    const scalar limit = servoMaxSpeed_*servoIntegralTime_/gain;
+    servoIntegral_ = max(min(servoIntegral_, limit), -limit);
+
+    servoSpeed_ = gain*(error + servoIntegral_/servoIntegralTime_);
+    servoSpeed_ = max(min(servoSpeed_, servoMaxSpeed_), -servoMaxSpeed_);
 }
 
 
@@ -348,11 +364,13 @@ void Foam::analyticWall::setServoState
 (
     const scalar s,
     const scalar v,
+    const scalar integral,
     const scalar t
 )
 {
     servoDisplacement_ = s;
     servoSpeed_ = v;
+    servoIntegral_ = integral;
     servoTime_ = t;
 }
 

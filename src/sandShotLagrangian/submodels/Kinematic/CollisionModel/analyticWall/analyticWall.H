@@ -25,14 +25,20 @@ Description
     - rotation    { origin (x y z); axis (0 0 1); omega 2; start 0; }
       about an axis along the plane's normal or the cylinder's axis, so the
       surface stays in place and only its velocity changes;
-    - servo (plane)  { load table (...); maxSpeed 0.05; gain 0.01; }
+    - servo (plane)  { load table (...); maxSpeed 0.05; gain 0.01;
+                         integralTime 0.02; }
       moves the plane along its normal so that the normal load of the sand
-      on it follows the load table [N]: speed = gain*(target - load),
-      limited to maxSpeed, set once a fluid step from the mean load of the
-      step's collision sub-steps (default gain: maxSpeed/(0.2 target),
-      full speed when the load is 20 % off). Kinematic: the plane has no
-      mass. Stable while gain*(stiffness of the sand under it)*deltaT < 1;
-      the file of analyticWalls shows the load against its target.
+      on it follows the load table [N]: a PI controller, speed =
+      gain*(e + (integral of e)/integralTime), e = target - load, limited
+      to maxSpeed, set once a fluid step from the mean load of the step's
+      collision sub-steps. Default gain maxSpeed/target (full speed onto an
+      unloaded plane), default integralTime 0.02 s; the integral, which
+      removes the lag behind a sand that compacts as it shears, grows only
+      while the proportional part is below maxSpeed (no wind-up on the way
+      down). Kinematic: the plane has no mass. Stable while
+      gain*(stiffness of the sand under it)*deltaT < 1 (a higher gain made
+      the load chatter, its mean 15 % low); the file of analyticWalls shows
+      the load against its target.
 
     The loads (force and torque of the sand on the wall, summed over the
     sub-steps of a step and over processors) are collected here; the
@@ -103,6 +109,10 @@ private:
         autoPtr<Function1<scalar>> servoLoad_;
         scalar servoMaxSpeed_;
         scalar servoGain_;
+        scalar servoIntegralTime_;
+
+        //- Integral of the load error [N s]
+        scalar servoIntegral_;
 
         //- Servo displacement along the normal at servoTime_ [m]
         scalar servoDisplacement_;
@@ -216,7 +226,14 @@ public:
         //- Servo state, for restarts
         scalar servoDisplacementNow() const { return servoDisplacement_; }
         scalar servoSpeed() const { return servoSpeed_; }
-        void setServoState(const scalar s, const scalar v, const scalar t);
+        scalar servoIntegral() const { return servoIntegral_; }
+        void setServoState
+        (
+            const scalar s,
+            const scalar v,
+            const scalar integral,
+            const scalar t
+        );
 
         //- The wall's position along its normal/axis since time 0 [m]
         scalar displacement(const scalar t) const;

@@ -1,0 +1,55 @@
+#!/usr/bin/env python3
+"""slumpDirections: the slump test responds to its coefficients in the
+directions physics demands (issue 5, section 3).
+
+Slumps run/calibration/slump (test size: 1120 clusters of 4 mm in a 50 mm
+mould lifted at 0.2 m/s) with one coefficient low and high, the others at
+the case's values, and checks that the sand slumps less (the top falls
+less) with
+- more cohesion (W 0 against 0.2 J/m^2);
+- more particle-particle rolling resistance (mu_r,p-p 0.1 against 0.5).
+The observable is the slump of the pileProfile function object (initial
+height as the mould lifts minus the final height). Each fall must exceed
+SLUMP_FALL, about 3 standard deviations of the difference of two runs (the
+scatter from run to run: run/calibration/README.md); the spread diameter is
+printed.
+"""
+import os
+
+import directions as D
+import verification as V
+
+RESULT = 'postProcessing/lagrangian/sandCloud/slump/0/pileProfile.dat'
+SLUMP_FALL = 3e-3       # [m]
+
+DIRECTIONS = [
+    ('cohesion W [J/m^2]', 'particleParticle/cohesionEnergy', 0.0, 0.2),
+    ('rolling resistance mu_r,p-p', 'particleParticle/rollingResistance',
+     0.1, 0.5),
+]
+
+
+def main():
+    folders = []
+    for what, entry, low, high in DIRECTIONS:
+        key = entry.split('/')[1]
+        folders += [D.clone('slump', 'slumpDirections', '%s-%g' % (key, v),
+                            [(entry, v)])
+                    for v in (low, high)]
+    D.run_all(folders, 'slumpDirections')
+    last = {f: D.data_lines(os.path.join(f, RESULT))[-1] for f in folders}
+
+    V.header('Less slump: fall of the slump [m] from the low to the high '
+             'value')
+    for k, (what, entry, low, high) in enumerate(DIRECTIONS):
+        lo, hi = last[folders[2*k]], last[folders[2*k + 1]]
+        print('%s %g -> %g: slump %.1f -> %.1f mm, spread %.1f -> %.1f mm'
+              % (what, low, high, 1000*lo[5], 1000*hi[5], 1000*lo[6],
+                 1000*hi[6]))
+        V.bound('%s: fall of the slump [m]' % what, lo[5] - hi[5],
+                lower=SLUMP_FALL)
+    V.finish()
+
+
+if __name__ == '__main__':
+    main()
