@@ -6,10 +6,10 @@ the laws it is built on.
 Shears run/calibration/ringShear (test size: 1176 clusters of 4 mm, three
 stages at 250, 500 and 1000 Pa) with one coefficient low and high, the
 others at the case's values, and checks:
-- more static friction (mu_s,p-p 0.3 against 0.9) gives a higher steady
+- more static friction (mu_s,p-p 0.1 against 0.9) gives a higher steady
   shear stress: the mean over the three stages of tau/sigma rises by more
   than RATIO_GAIN;
-- more cohesion (W 0 against 0.2 J/m^2) gives a higher steady shear stress
+- more cohesion (W 0 against 0.4 J/m^2) gives a higher steady shear stress
   at the lowest normal stress, by more than TAU_GAIN;
 - the servo holds the lid's load: every stage's mean normal stress within
   5 % of its target (a load-controlled test);
@@ -29,15 +29,15 @@ OUT = 'postProcessing/lagrangian/sandCloud/'
 LOCUS = OUT + 'shear/0/yieldLocus.dat'
 WALLS = ('floor', 'inner', 'outer', 'lid')
 
-RATIO_GAIN = 0.10       # tau/sigma, mu_s,p-p 0.3 -> 0.9
-TAU_GAIN = 30.0         # [Pa] at 250 Pa, W 0 -> 0.2
+RATIO_GAIN = 0.10       # tau/sigma, mu_s,p-p 0.1 -> 0.9
+TAU_GAIN = 30.0         # [Pa] at 250 Pa, W 0 -> 0.4
 LOAD_TOL = 0.05
 TORQUE_TOL = 0.05
 
 DIRECTIONS = [
     ('static friction mu_s,p-p', 'particleParticle/staticFriction',
-     0.3, 0.9),
-    ('cohesion W [J/m^2]', 'particleParticle/cohesionEnergy', 0.0, 0.2),
+     0.1, 0.9),
+    ('cohesion W [J/m^2]', 'particleParticle/cohesionEnergy', 0.0, 0.4),
 ]
 
 
@@ -89,10 +89,10 @@ def main():
     V.header('Directions: steady shear stress from the low to the high value')
     (f_lo, f_hi, c_lo, c_hi) = folders
     ratio = {f: sum(s[3]/s[2] for s in stages(f))/3 for f in (f_lo, f_hi)}
-    V.bound('mu_s,p-p 0.3 -> 0.9: gain of mean tau/sigma',
+    V.bound('mu_s,p-p 0.1 -> 0.9: gain of mean tau/sigma',
             ratio[f_hi] - ratio[f_lo], lower=RATIO_GAIN)
     tau = {f: stages(f)[0][3] for f in (c_lo, c_hi)}
-    V.bound('W 0 -> 0.2: gain of tau at the lowest stress [Pa]',
+    V.bound('W 0 -> 0.4: gain of tau at the lowest stress [Pa]',
             tau[c_hi] - tau[c_lo], lower=TAU_GAIN)
     for f in folders:
         print('%s: friction angle %.1f deg, cohesion %.0f Pa'

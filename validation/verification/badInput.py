@@ -7,7 +7,10 @@ On the normalImpact case:
   names the keyword and constant/sandCloudProperties;
 - an unsafe collision sub-step (above 0.2 Rayleigh times) stops the run
   with a message giving both numbers; restarted from a written time with
-  that step, the run stops and the written time is intact and readable.
+  that step, the run stops and the written time is intact and readable;
+- a wall given by formula (analyticWalls) with an unknown shape, a negative
+  radius, a servo on a cylinder, a servo without its speed limit or a
+  rotation that would move its surface stops the run naming the entry.
 """
 
 import os
@@ -66,6 +69,26 @@ def main():
                       '-add', 'twisting', os.path.join(case, V.CLOUD)],
                      check=True, stdout=subprocess.DEVNULL),
                  ['rollingSpin', 'twisting', where, 'greenSandWallCoeffs'])
+
+    # Walls given by formula (analyticWalls): their errors name the entry
+    import normalImpact
+    for label, motion, words in (
+            ('wall with an unknown shape', 'shape sphere;',
+             ['shape', 'sphere', 'plane cylinder', where]),
+            ('cylinder with a negative radius',
+             'shape cylinder; axis (1 0 0); radius -0.01; length 0.01; '
+             'sand inside;', ['radius', 'positive', where]),
+            ('servo on a cylinder',
+             'shape cylinder; axis (1 0 0); radius 0.01; length 0.01; '
+             'sand inside; servo { load constant 1; maxSpeed 0.1; }',
+             ['servo', 'cylinder', where]),
+            ('servo without maxSpeed', 'servo { load constant 1; }',
+             ['maxSpeed', where]),
+            ('rotation off the axis',
+             'rotation { origin (0 0 0); axis (0 1 0); omega 1; }',
+             ['rotation', 'normal', where])):
+        expect_error(label, lambda c, m=motion:
+                     normalImpact.with_plane(c, 0, 1.0, motion=m), words)
 
     # Unsafe sub-step: 1e-4 s with one sub-step; t_R = 1.22e-4 s
     _, log = expect_error(

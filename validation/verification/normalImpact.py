@@ -17,6 +17,10 @@ sphere hits a wall at v = 1 m/s.
   the approach speed relative to the wall (Galilean invariance); and the
   impulse of the sand on the wall, from the wall's own load file, equal to
   the sphere's momentum change m (v0 - v1) (Newton's third law), within 2 %.
+  A rough plane (roughness spheres of 1 mm on a 2.5 mm lattice, one of
+  them in the sphere's lane, their apexes where the plane was): the same
+  duration and overlap (the wall law at the contact point), so the lattice
+  stands where it should.
 """
 
 import math
@@ -27,9 +31,9 @@ WALL_X = 0.03   # the wall the single sphere hits (system/blockMeshDict)
 PLANE_X = 0.02985   # the analytic plane before it [m]
 
 
-def with_plane(case, speed, restitution, motion=None):
-    """Add an analytic plane x = PLANE_X (normal -x) moving at speed in x
-    (or with the given motion entries)."""
+def with_plane(case, speed, restitution, motion=None, x=PLANE_X):
+    """Add an analytic plane at x (normal -x) moving at speed in x (or with
+    the given motion entries)."""
     props = case + '/constant/sandCloudProperties'
     with open(props) as f:
         text = f.read()
@@ -53,7 +57,7 @@ def with_plane(case, speed, restitution, motion=None):
             }
         }
     }
-""" % (PLANE_X, motion), 1)
+""" % (x, motion), 1)
     with open(props, 'w') as f:
         f.write(text)
     V.set_entry(case, V.CLOUD, V.WALL + 'restitution', restitution)
@@ -144,6 +148,20 @@ def main():
         impulse = sum(f for _, f in loads)*dt
         V.check('%s impulse on the wall [N s]' % label, impulse,
                 mass*(v0 - v1), TOL)
+
+    case = V.clone('normalImpact', 'normalImpact-rough')
+    Rs = 0.0005
+    with_plane(case, 0, 1.0, x=PLANE_X + Rs,
+               motion='roughness { diameter %g; spacing 0.0025; }' % (2*Rs))
+    V.run(case)
+    R, lane, loads = plane_lane(case, 0)
+    t0, t1, gmin = V.contact_interval([h[0] for h in lane],
+                                      [h[1] for h in lane])
+    v = abs(lane[0][2])
+    V.check('rough plane contact duration [s]', t1 - t0,
+            2.868*(mass**2/(R*Epw**2*v))**0.2, TOL)
+    V.check('rough plane maximum overlap [m]', -gmin,
+            (15*mass*v**2/(16*math.sqrt(R)*Epw))**0.4, TOL)
 
     V.finish()
 

@@ -40,6 +40,11 @@ void Foam::AnalyticWalls<CloudType>::readWalls()
                 (
                     names[i] + "ServoIntegral"
                 ),
+                this->template getModelProperty<bool>
+                (
+                    names[i] + "ServoSeated",
+                    false
+                ),
                 t
             );
         }
@@ -206,6 +211,11 @@ void Foam::AnalyticWalls<CloudType>::postEvolve()
             (
                 w.name() + "ServoIntegral",
                 w.servoIntegral()
+            );
+            this->setModelProperty
+            (
+                w.name() + "ServoSeated",
+                w.servoSeated()
             );
         }
     }

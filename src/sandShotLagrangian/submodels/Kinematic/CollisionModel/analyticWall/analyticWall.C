@@ -58,6 +58,10 @@ Foam::analyticWall::analyticWall(const word& name, const dictionary& dict)
     radius_(0),
     sandInside_(true),
     length_(0),
+    roughDiameter_(0),
+    roughSpacing_(0),
+    latticeE1_(Zero),
+    latticeE2_(Zero),
     velocity_(Zero),
     translationStart_(0),
     translationEnd_(VGREAT),
@@ -68,9 +72,12 @@ Foam::analyticWall::analyticWall(const word& name, const dictionary& dict)
     rotationStart_(0),
     servoLoad_(),
     servoMaxSpeed_(0),
+    servoApproachSpeed_(0),
+    servoStart_(0),
     servoGain_(-1),
     servoIntegralTime_(0.02),
     servoIntegral_(0),
+    servoSeated_(false),
     servoDisplacement_(0),
     servoSpeed_(0),
     servoTime_(0),
@@ -109,6 +116,24 @@ Foam::analyticWall::analyticWall(const word& name, const dictionary& dict)
             << "Unknown shape " << shape << " for wall " << name << " in "
             << dict.name() << "; valid shapes: plane cylinder" << nl
             << exit(FatalIOError);
+    }
+
+    if (dict.found("roughness"))
+    {
+        const dictionary& d = dict.subDict("roughness");
+        if (shape_ != shapeType::plane)
+        {
+            FatalIOErrorInFunction(d)
+                << "Roughness (" << d.name() << ") is for a plane; wall "
+                << name << " is a cylinder" << nl << exit(FatalIOError);
+        }
+        roughDiameter_ = positive(d, "diameter");
+        roughSpacing_ = positive(d, "spacing");
+        // Two directions in the plane for the lattice
+        latticeE1_ = direction_ ^ vector(1, 0, 0);
+        if (mag(latticeE1_) < 0.5) latticeE1_ = direction_ ^ vector(0, 0, 1);
+        latticeE1_ /= mag(latticeE1_);
+        latticeE2_ = direction_ ^ latticeE1_;
     }
 
     if (dict.found("translation"))
@@ -173,6 +198,12 @@ Foam::analyticWall::analyticWall(const word& name, const dictionary& dict)
         }
         servoLoad_ = Function1<scalar>::New("load", d);
         servoMaxSpeed_ = positive(d, "maxSpeed");
+        servoApproachSpeed_ = servoMaxSpeed_;
+        servoStart_ = d.getOrDefault<scalar>("start", 0);
+        if (d.found("approachSpeed"))
+        {
+            servoApproachSpeed_ = positive(d, "approachSpeed");
+        }
         if (d.found("gain"))
         {
             servoGain_ = positive(d, "gain");
@@ -230,17 +261,17 @@ Foam::vector Foam::analyticWall::velocityAt
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-bool Foam::analyticWall::nearest
+Foam::label Foam::analyticWall::sites
 (
     const point& x,
     const scalar r,
     const scalar t,
-    point& site,
-    vector& siteVelocity
+    FixedList<point, maxSites>& points,
+    FixedList<vector, maxSites>& velocities
 ) const
 {
-    const point o(origin_ + translation(t) + servoDisplacement(t)*direction_);
-    const vector dx(x - o);
+    label n = 0;
+    const vector shift(translation(t) + servoDisplacement(t)*direction_);
 
     if (shape_ == shapeType::plane)
     {
@@ -248,32 +279,95 @@ bool Foam::analyticWall::nearest
         // told from one in front by the wall kernel (it takes the normal
         // from the site to the centre), so it is not touched: the servo's
         // speed limit keeps the plane from overrunning a particle
-        const scalar distance = dx & direction_;
-        if (distance >= r || distance <= 0)
+        const scalar distance = (x - origin_ - shift) & direction_;
+        const scalar reach = r + 0.5*roughDiameter_;
+        if (distance <= 0 || distance >= reach)
         {
-            return false;
+            return 0;
         }
-        site = x - distance*direction_;
+        if (distance < r)
+        {
+            points[n++] = x - distance*direction_;
+        }
+
+        if (roughDiameter_ > 0)
+        {
+            // The lattice turns with the plane: find the particle in the
+            // plane's own frame, where the spheres stand still
+            const scalar a = angle(t);
+            const point xb =
+                rotationOrigin_ + rotate(x - shift - rotationOrigin_, -a);
+            const vector dx(xb - origin_);
+            const scalar u = (dx & latticeE1_)/roughSpacing_;
+            const scalar v = (dx & latticeE2_)/roughSpacing_;
+            const label i0 = label(std::round(u)), j0 = label(std::round(v));
+            const scalar Rs = 0.5*roughDiameter_;
+            for (label i = i0 - 1; i <= i0 + 1; ++i)
+            {
+                for (label j = j0 - 1; j <= j0 + 1; ++j)
+                {
+                    const point c =
+                        origin_
+                      + roughSpacing_*(i*latticeE1_ + j*latticeE2_);
+                    const vector toParticle(xb - c);
+                    const scalar gap = mag(toParticle);
+                    if (gap < r + Rs && gap > SMALL && n < maxSites)
+                    {
+                        const point siteb = c + Rs/gap*toParticle;
+                        points[n++] =
+                            rotationOrigin_
+                          + rotate(siteb - rotationOrigin_, a) + shift;
+                    }
+                }
+            }
+        }
     }
     else
     {
+        const vector dx(x - origin_ - shift);
         const scalar along = dx & direction_;
         if (along < 0 || along > length_)
         {
-            return false;
+            return 0;
         }
         const vector radial(dx - along*direction_);
         const scalar rho = mag(radial);
         const scalar gap = sandInside_ ? radius_ - rho : rho - radius_;
         if (gap >= r || rho < SMALL)
         {
-            return false;
+            return 0;
         }
-        site = o + along*direction_ + radius_/rho*radial;
+        points[n++] = origin_ + shift + along*direction_ + radius_/rho*radial;
     }
 
-    siteVelocity = velocityAt(site, t);
-    return true;
+    for (label i = 0; i < n; ++i)
+    {
+        velocities[i] = velocityAt(points[i], t);
+    }
+    return n;
+}
+
+
+Foam::scalar Foam::analyticWall::angle(const scalar t) const
+{
+    return rotates_ ? omega_*max(t - rotationStart_, scalar(0)) : 0;
+}
+
+
+Foam::vector Foam::analyticWall::rotate
+(
+    const vector& v,
+    const scalar angle
+) const
+{
+    if (!rotates_ || angle == 0)
+    {
+        return v;
+    }
+    // Rodrigues' formula about the unit rotation axis
+    const vector& k = rotationAxis_;
+    const scalar c = cos(angle), s = sin(angle);
+    return c*v + s*(k ^ v) + (1 - c)*(k & v)*k;
 }
 
 
@@ -346,6 +440,20 @@ void Foam::analyticWall::advanceServo(const scalar t, const scalar meanLoad)
         servoGain_ > 0 ? servoGain_ : servoMaxSpeed_/max(target, SMALL);
     const scalar error = target - meanLoad;
 
+    if (t < servoStart_)
+    {
+        servoSpeed_ = 0;
+        return;
+    }
+
+    // Come down onto the sand until it carries half the target
+    if (!servoSeated_ && meanLoad < 0.5*target)
+    {
+        servoSpeed_ = servoApproachSpeed_;
+        return;
+    }
+    servoSeated_ = true;
+
     // Integrate only while the proportional part leaves room: no wind-up
     // while the plane comes down onto the sand at full speed
     if (mag(gain*error) < servoMaxSpeed_)
@@ -365,12 +473,14 @@ void Foam::analyticWall::setServoState
     const scalar s,
     const scalar v,
     const scalar integral,
+    const bool seated,
     const scalar t
 )
 {
     servoDisplacement_ = s;
     servoSpeed_ = v;
     servoIntegral_ = integral;
+    servoSeated_ = seated;
     servoTime_ = t;
 }
 

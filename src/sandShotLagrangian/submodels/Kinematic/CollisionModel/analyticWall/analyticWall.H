@@ -20,25 +20,36 @@ Description
                 length (the mould's height); a particle beyond its ends
                 does not touch it (the rim is not modelled).
 
+    Roughness (plane)  roughness { diameter 0.004; spacing 0.004; }
+      spheres of that diameter, their centres on the plane on a square
+      lattice of that spacing, that move with the plane: a rough plate,
+      like a layer of glued grains, so that the sand shears within itself
+      and not along a flat wall it can roll on (the ring shear tester's
+      bars do this). A contact with a roughness sphere uses the wall law
+      at the contact point (as a flat wall there; Hertz's effective radius
+      is the particle's).
+
     Motions (any combination, each from its start time)
     - translation { velocity (vx vy vz); start 0.5; end 1; }
     - rotation    { origin (x y z); axis (0 0 1); omega 2; start 0; }
       about an axis along the plane's normal or the cylinder's axis, so the
       surface stays in place and only its velocity changes;
-    - servo (plane)  { load table (...); maxSpeed 0.05; gain 0.01;
-                         integralTime 0.02; }
+    - servo (plane)  { load table (...); maxSpeed 0.01; approachSpeed 0.1;
+                         start 0.1; gain 0.008; integralTime 0.02; }
       moves the plane along its normal so that the normal load of the sand
-      on it follows the load table [N]: a PI controller, speed =
+      on it follows the load table [N]: from start (default 0; a fill that
+      is still settling would fall away from it), at approachSpeed until
+      the load first reaches half its target (default maxSpeed; one
+      protruding grain does not stop it), then a PI controller, speed =
       gain*(e + (integral of e)/integralTime), e = target - load, limited
       to maxSpeed, set once a fluid step from the mean load of the step's
-      collision sub-steps. Default gain maxSpeed/target (full speed onto an
-      unloaded plane), default integralTime 0.02 s; the integral, which
-      removes the lag behind a sand that compacts as it shears, grows only
-      while the proportional part is below maxSpeed (no wind-up on the way
-      down). Kinematic: the plane has no mass. Stable while
-      gain*(stiffness of the sand under it)*deltaT < 1 (a higher gain made
-      the load chatter, its mean 15 % low); the file of analyticWalls shows
-      the load against its target.
+      collision sub-steps. Default gain maxSpeed/target, default
+      integralTime 0.02 s; the integral, which removes the lag behind a
+      sand that compacts as it shears, grows only while the proportional
+      part is below maxSpeed. Kinematic: the plane has no mass. Stable
+      while gain*(stiffness of the sand under it)*deltaT < 1: a plane that
+      chatters (its speed flipping sign each step) carries a mean load off
+      its target; the file of analyticWalls shows the load against it.
 
     The loads (force and torque of the sand on the wall, summed over the
     sub-steps of a step and over processors) are collected here; the
@@ -56,6 +67,7 @@ SourceFiles
 #include "dictionary.H"
 #include "Function1.H"
 #include "point.H"
+#include "FixedList.H"
 #include "autoPtr.H"
 #include "contactCoefficients.H"
 
@@ -93,6 +105,12 @@ private:
         //- Cylinder: extent along the axis from the origin [m]
         scalar length_;
 
+        //- Plane: roughness spheres (diameter 0: none) and their lattice
+        scalar roughDiameter_;
+        scalar roughSpacing_;
+        vector latticeE1_;
+        vector latticeE2_;
+
         // Translation
         vector velocity_;
         scalar translationStart_;
@@ -108,11 +126,16 @@ private:
         // Servo
         autoPtr<Function1<scalar>> servoLoad_;
         scalar servoMaxSpeed_;
+        scalar servoApproachSpeed_;
+        scalar servoStart_;
         scalar servoGain_;
         scalar servoIntegralTime_;
 
         //- Integral of the load error [N s]
         scalar servoIntegral_;
+
+        //- The plane has come down onto the sand (half the target load)
+        bool servoSeated_;
 
         //- Servo displacement along the normal at servoTime_ [m]
         scalar servoDisplacement_;
@@ -148,6 +171,12 @@ private:
         //- The wall's surface velocity at x, time t
         vector velocityAt(const point& x, const scalar t) const;
 
+        //- Angle turned by time t [rad]
+        scalar angle(const scalar t) const;
+
+        //- Rotate v by angle about the rotation axis
+        vector rotate(const vector& v, const scalar angle) const;
+
 
 public:
 
@@ -166,16 +195,20 @@ public:
 
         bool hasServo() const { return servoLoad_.valid(); }
 
-        //- The nearest point of the wall to a sphere of radius r at x at
-        //  time t, and the wall's velocity there; false when the sphere is
-        //  farther than r from the wall (or beside a cylinder's ends)
-        bool nearest
+        //- The most contact sites a particle can have with one wall
+        static const label maxSites = 10;
+
+        //- The points of the wall within r of a sphere at x at time t (the
+        //  nearest point of the plane or cylinder, and of each roughness
+        //  sphere), with the wall's velocity there; returns how many. A
+        //  cylinder beyond its ends is not touched (no rim).
+        label sites
         (
             const point& x,
             const scalar r,
             const scalar t,
-            point& site,
-            vector& siteVelocity
+            FixedList<point, maxSites>& points,
+            FixedList<vector, maxSites>& velocities
         ) const;
 
         //- Axis that torques are taken about: the rotation's, or the
@@ -227,11 +260,13 @@ public:
         scalar servoDisplacementNow() const { return servoDisplacement_; }
         scalar servoSpeed() const { return servoSpeed_; }
         scalar servoIntegral() const { return servoIntegral_; }
+        bool servoSeated() const { return servoSeated_; }
         void setServoState
         (
             const scalar s,
             const scalar v,
             const scalar integral,
+            const bool seated,
             const scalar t
         );
 

@@ -130,9 +130,11 @@ void Foam::GreenSandWall<CloudType>::evaluateAnalyticWall
     const scalar t
 ) const
 {
-    point site;
-    vector siteVelocity;
-    if (!wall.nearest(p.position(), pREff(p), t, site, siteVelocity))
+    FixedList<point, analyticWall::maxSites> points;
+    FixedList<vector, analyticWall::maxSites> velocities;
+    const label nSites =
+        wall.sites(p.position(), pREff(p), t, points, velocities);
+    if (!nSites)
     {
         return;
     }
@@ -167,45 +169,50 @@ void Foam::GreenSandWall<CloudType>::evaluateAnalyticWall
         }
     }
 
-    // A wall given by formula really moves: all of its velocity counts
-    const contactLaw::contactGeometry g =
-        contactLaw::wallGeometry
-        (
-            contactBody(p),
-            toContact(site),
-            toContact(siteVelocity)
-        );
-
-    if (!g.touching())
+    for (label sitei = 0; sitei < nSites; ++sitei)
     {
-        return;
+        const point& site = points[sitei];
+
+        // A wall given by formula really moves: all of its velocity counts
+        const contactLaw::contactGeometry g =
+            contactLaw::wallGeometry
+            (
+                contactBody(p),
+                toContact(site),
+                toContact(velocities[sitei])
+            );
+
+        if (!g.touching())
+        {
+            continue;
+        }
+
+        vector& record =
+            p.collisionRecords().matchWallRecord
+            (
+                site - p.position(),
+                pREff(p)
+            ).collisionData();
+
+        contactLaw::vec3 history = toContact(record);
+
+        const contactLaw::contactForces f =
+            contactLaw::greenSandContact
+            (
+                g,
+                wall.parameters(),
+                history,
+                this->owner().mesh().time().deltaTValue()
+            );
+
+        record = toFoam(history);
+
+        const vector force(toFoam(f.forceOnI));
+        const vector torque(toFoam(f.torqueOnI));
+        p.f() += force;
+        p.torque() += torque;
+        wall.addContact(p.position(), force, torque);
     }
-
-    vector& record =
-        p.collisionRecords().matchWallRecord
-        (
-            site - p.position(),
-            pREff(p)
-        ).collisionData();
-
-    contactLaw::vec3 history = toContact(record);
-
-    const contactLaw::contactForces f =
-        contactLaw::greenSandContact
-        (
-            g,
-            wall.parameters(),
-            history,
-            this->owner().mesh().time().deltaTValue()
-        );
-
-    record = toFoam(history);
-
-    const vector force(toFoam(f.forceOnI));
-    const vector torque(toFoam(f.torqueOnI));
-    p.f() += force;
-    p.torque() += torque;
-    wall.addContact(p.position(), force, torque);
 }
 
 
