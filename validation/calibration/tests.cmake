@@ -6,7 +6,7 @@
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-# Each runs four cases two at a time: it takes both cores
+# Each runs its cases two at a time: it takes both cores
 foreach(check sandPileDirections ringShearDirections slumpDirections)
     add_test(NAME calibration.${check}
         COMMAND ${Python3_EXECUTABLE}
