@@ -55,17 +55,32 @@ void Foam::GreenSandWall<CloudType>::evaluateSite
     const vector& Uwall = data.wallData();
     const vector UwallTangential(Uwall - (Uwall & n)*n);
 
+    touch(p, site, UwallTangential, params);
+}
+
+
+template<class CloudType>
+bool Foam::GreenSandWall<CloudType>::touch
+(
+    typename CloudType::parcelType& p,
+    const point& site,
+    const vector& wallVelocity,
+    const contactLaw::contactParameters& params,
+    vector& force,
+    vector& torque
+) const
+{
     const contactLaw::contactGeometry g =
         contactLaw::wallGeometry
         (
             contactBody(p),
             toContact(site),
-            toContact(UwallTangential)
+            toContact(wallVelocity)
         );
 
     if (!g.touching())
     {
-        return;
+        return false;
     }
 
     vector& record =
@@ -88,8 +103,25 @@ void Foam::GreenSandWall<CloudType>::evaluateSite
 
     record = toFoam(history);
 
-    p.f() += toFoam(f.forceOnI);
-    p.torque() += toFoam(f.torqueOnI);
+    force = toFoam(f.forceOnI);
+    torque = toFoam(f.torqueOnI);
+    p.f() += force;
+    p.torque() += torque;
+    return true;
+}
+
+
+template<class CloudType>
+void Foam::GreenSandWall<CloudType>::touch
+(
+    typename CloudType::parcelType& p,
+    const point& site,
+    const vector& wallVelocity,
+    const contactLaw::contactParameters& params
+) const
+{
+    vector force, torque;
+    touch(p, site, wallVelocity, params, force, torque);
 }
 
 
@@ -171,47 +203,23 @@ void Foam::GreenSandWall<CloudType>::evaluateAnalyticWall
 
     for (label sitei = 0; sitei < nSites; ++sitei)
     {
-        const point& site = points[sitei];
-
         // A wall given by formula really moves: all of its velocity counts
-        const contactLaw::contactGeometry g =
-            contactLaw::wallGeometry
+        vector force, torque;
+        if
+        (
+            touch
             (
-                contactBody(p),
-                toContact(site),
-                toContact(velocities[sitei])
-            );
-
-        if (!g.touching())
-        {
-            continue;
-        }
-
-        vector& record =
-            p.collisionRecords().matchWallRecord
-            (
-                site - p.position(),
-                pREff(p)
-            ).collisionData();
-
-        contactLaw::vec3 history = toContact(record);
-
-        const contactLaw::contactForces f =
-            contactLaw::greenSandContact
-            (
-                g,
+                p,
+                points[sitei],
+                velocities[sitei],
                 wall.parameters(),
-                history,
-                this->owner().mesh().time().deltaTValue()
-            );
-
-        record = toFoam(history);
-
-        const vector force(toFoam(f.forceOnI));
-        const vector torque(toFoam(f.torqueOnI));
-        p.f() += force;
-        p.torque() += torque;
-        wall.addContact(p.position(), force, torque);
+                force,
+                torque
+            )
+        )
+        {
+            wall.addContact(p.position(), force, torque);
+        }
     }
 }
 

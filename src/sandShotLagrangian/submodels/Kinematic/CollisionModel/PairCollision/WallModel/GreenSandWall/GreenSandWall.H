@@ -90,6 +90,27 @@ class GreenSandWall
             const contactLaw::contactParameters& params
         ) const;
 
+        //- One contact with a wall point moving at wallVelocity: the
+        //  kernel, the tangential record, the force and torque added to
+        //  the parcel (and returned); false when not touching
+        bool touch
+        (
+            typename CloudType::parcelType& p,
+            const point& site,
+            const vector& wallVelocity,
+            const contactLaw::contactParameters& params,
+            vector& force,
+            vector& torque
+        ) const;
+
+        void touch
+        (
+            typename CloudType::parcelType& p,
+            const point& site,
+            const vector& wallVelocity,
+            const contactLaw::contactParameters& params
+        ) const;
+
         //- The cloud's analyticWalls function objects
         const List<analyticWallsType*>& analyticWallSets() const;
 
