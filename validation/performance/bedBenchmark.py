@@ -90,7 +90,7 @@ GREEN = '''
         greenSandPairCoeffs
         {
             restitution 0.3; staticFriction 0.6; rollingResistance 0.3;
-            cohesionEnergy 0.05; nSubCycles 1;
+            cohesionEnergy 0.05; nSubCycles %(sub)d;
         }
         wallModel greenSandWall;
         greenSandWallCoeffs
@@ -117,7 +117,7 @@ STOCK = '''
 '''
 
 
-def foam_case(path, n, steps, law, ranks):
+def foam_case(path, n, steps, law, ranks, subSteps):
     nx, ny, nz = lattice(n)
     L, W, H = nx*SPACING, ny*SPACING, nz*SPACING + 2*D
     cells = [max(1, int(L/(2*D))), max(1, int(W/(2*D))),
@@ -137,7 +137,7 @@ application sandShotFoam; startFrom startTime; startTime 0; stopAt endTime;
 endTime %r; deltaT %r; writeControl timeStep; writeInterval %d;
 purgeWrite 0; writeFormat binary; writePrecision 10; timeFormat general;
 timePrecision 8; runTimeModifiable false;
-''' % (steps*DT, DT, steps + 1))
+''' % (steps*DT, subSteps*DT, steps//subSteps + 1))
     w('system/fvSchemes', FOAM_HEADER % ('dictionary', 'fvSchemes') + '''
 ddtSchemes { default Euler; } gradSchemes { default Gauss linear; }
 divSchemes { default none; } laplacianSchemes { default Gauss linear corrected; }
@@ -190,23 +190,28 @@ subModels
     standardWallInteractionCoeffs { type rebound; }
     surfaceFilmModel none;
     stochasticCollisionModel none;
-    collisionModel pairCollision;
+    collisionModel %s;
     pairCollisionCoeffs
     {
         maxInteractionDistance %r;
         writeReferredParticleCloud no;
 %s
     }
+    greenSandFastCoeffs { $pairCollisionCoeffs; skin 0.25; }
 }
 cloudFunctions
 {
     final { type particleHistory; interval %d; maxParticles %d; }
 }
-''' % (D, D, GREEN if law == 'green' else STOCK, steps, nx*ny*nz + 10))
+''' % (D, 'greenSandFast' if law == 'fast' else 'pairCollision', D,
+       (STOCK if law == 'stock' else GREEN % dict(sub=subSteps)),
+       steps//subSteps,
+       nx*ny*nz + 10))
     return nx*ny*nz
 
 
 def run_foam(path, ranks):
+    """(DEM steps timed, seconds, peak MB, kinetic energy, coordination)."""
     for cmd in (['blockMesh'],) + ((['decomposePar', '-force'],)
                                    if ranks > 1 else ()):
         sh(cmd, path, 'log.' + cmd[0])
@@ -216,8 +221,12 @@ def run_foam(path, ranks):
     out, rss = sh(cmd, path, 'log.sandShotFoam')
     times = [float(x) for x in re.findall(r'ExecutionTime = ([0-9.e+-]+) s',
                                           out)]
-    skip = min(10, len(times) - 2)
-    steps = len(times) - 1 - skip
+    # Collision sub-steps a fluid step, as each engine reports them
+    sub = re.findall(r'^\s+(\d+) move-collide subCycles$', out, re.M) or \
+        re.findall(r'greenSandFast: (\d+) sub-steps', out)
+    sub = int(sub[-1]) if sub else 1
+    skip = min(2, len(times) - 2)
+    steps = (len(times) - 1 - skip)*sub
     seconds = times[-1] - times[skip]
     ke = float(re.findall(r'Linear kinetic energy\s+= ([0-9.e+-]+)',
                           out)[-1])
@@ -344,7 +353,9 @@ def main():
     ap.add_argument('--ranks', default='1,2')
     ap.add_argument('--repeats', type=int, default=3)
     ap.add_argument('--steps', type=int, default=200)
-    ap.add_argument('--codes', default='green,stock,liggghts')
+    ap.add_argument('--subSteps', type=int, default=20,
+                    help='DEM steps a fluid step (OpenFOAM codes)')
+    ap.add_argument('--codes', default='fast,green,stock,liggghts')
     args = ap.parse_args()
     ensure_liggghts()
     if not os.environ.get('SANDSHOT_DIR'):
@@ -364,7 +375,8 @@ def main():
                         count = liggghts_case(path, n, args.steps)
                         r = run_liggghts(path, np_)
                     else:
-                        count = foam_case(path, n, args.steps, code, np_)
+                        count = foam_case(path, n, args.steps, code, np_,
+                                          args.subSteps)
                         r = run_foam(path, np_)
                     steps, seconds, rss, ke, cn = r
                     rate = count*steps/seconds
@@ -374,7 +386,8 @@ def main():
                           ' %.3g s/step, %.0f MB, KE %.3g J, CN %.2f'
                           % (code, count, np_, rep + 1, rate, seconds/steps,
                              rss, ke, cn), flush=True)
-    names = {'green': 'sandShotFoam greenSandPair',
+    names = {'fast': 'sandShotFoam greenSandFast',
+             'green': 'sandShotFoam greenSandPair',
              'stock': 'OpenFOAM pairSpringSliderDashpot',
              'liggghts': 'LIGGGHTS 3.8'}
     lines = ['| code | N | ranks | particle-steps/s | s/step | peak MB/rank |'

@@ -15,7 +15,11 @@ import sys
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), '..', '..'))
 CASES = os.path.join(ROOT, 'run', 'verification')
-BUILD = os.path.join(ROOT, 'validation', 'build', 'verification')
+# A check run on the other engine ($SANDSHOT_COLLISION_MODEL) has its own
+# folder, so that ctest may run both variants side by side
+BUILD = os.path.join(ROOT, 'validation', 'build', 'verification' + (
+    '-' + os.environ['SANDSHOT_COLLISION_MODEL']
+    if os.environ.get('SANDSHOT_COLLISION_MODEL') else ''))
 
 _results = []
 
@@ -49,14 +53,43 @@ def clone(case, name=None, cases=CASES, build=BUILD):
                             ignore=shutil.ignore_patterns('polyMesh'))
         else:
             shutil.copy2(s, dst)
+    select_collision_model(dst)
     return dst
 
 
+def select_collision_model(case):
+    """Select the collision engine named by $SANDSHOT_COLLISION_MODEL
+    (greenSandFast or pairCollision) in the case's cloud, so that one check
+    runs on either engine; unset, or a case without collisions, is left as
+    it is."""
+    model = os.environ.get('SANDSHOT_COLLISION_MODEL')
+    cloud = os.path.join(case, 'constant', 'sandCloudProperties')
+    if not (model and os.path.exists(cloud)):
+        return
+    current = subprocess.run(['foamDictionary', '-entry',
+                              'subModels.collisionModel', '-value', cloud],
+                             stdout=subprocess.PIPE, text=True).stdout
+    if current.strip() in ('pairCollision', 'greenSandFast'):
+        set_entry(case, 'constant/sandCloudProperties',
+                  'subModels.collisionModel', model)
+
+
 def set_entry(case, dict_file, entry, value):
-    """foamDictionary -entry ENTRY -set VALUE on a case file."""
-    subprocess.run(['foamDictionary', '-entry', entry, '-set', str(value),
-                    os.path.join(case, dict_file)],
-                   check=True, stdout=subprocess.DEVNULL)
+    """foamDictionary -entry ENTRY -set VALUE on a case file. An edit of
+    pairCollisionCoeffs is made on greenSandFastCoeffs as well: foamDictionary
+    writes greenSandFastCoeffs { $pairCollisionCoeffs; } out expanded, so
+    the copy no longer follows by itself."""
+    path = os.path.join(case, dict_file)
+    entries = [entry]
+    for sep in '.', '/':
+        prefix = sep.join(['subModels', 'pairCollisionCoeffs', ''])
+        if entry.startswith(prefix) and \
+                'greenSandFastCoeffs' in open(path).read():
+            entries.append(sep.join(['subModels', 'greenSandFastCoeffs', ''])
+                           + entry[len(prefix):])
+    for e in entries:
+        subprocess.run(['foamDictionary', '-entry', e, '-set', str(value),
+                        path], check=True, stdout=subprocess.DEVNULL)
 
 
 def run(case, expect_failure=False):

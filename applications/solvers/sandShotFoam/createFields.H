@@ -9,7 +9,7 @@ airPhase air(mesh);
 const word cloudName(args.getOrDefault<word>("cloud", "sandCloud"));
 
 Info<< "Constructing cloud " << cloudName << endl;
-basicKinematicCollidingCloud sandCloud
+sandShotCloud sandCloud
 (
     cloudName,
     air.rho(),

@@ -36,7 +36,7 @@ Usage
 
 #include "fvCFD.H"
 #include "airPhase.H"
-#include "basicKinematicCollidingCloud.H"
+#include "sandShotCloud.H"
 #include "writeParticleSpin.H"
 #include "sandShotReport.H"
 

@@ -5,7 +5,8 @@ Description
     Adds the project's sub-models to the run-time selection tables of
     OpenFOAM's basicKinematicCollidingCloud: the green-sand contact law for
     particle-particle (greenSandPair) and particle-wall (greenSandWall)
-    contacts, the shot-slot injection (shotSlotInjection), the vents'
+    contacts, the fast collision engine on the same law (greenSandFast), the
+    shot-slot injection (shotSlotInjection), the vents'
     patch interaction (ventInteraction) and the particleHistory, cavityMass,
     pileProfile, analyticWalls and ringShear cloud function objects.
 
@@ -14,6 +15,7 @@ Description
 #include "basicKinematicCollidingCloud.H"
 
 #include "CavityMass.H"
+#include "GreenSandFast.H"
 #include "GreenSandPair.H"
 #include "GreenSandWall.H"
 #include "ParticleHistory.H"
@@ -25,6 +27,7 @@ Description
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+makeCollisionModelType(GreenSandFast, basicKinematicCollidingCloud);
 makePairModelType(GreenSandPair, basicKinematicCollidingCloud);
 makeWallModelType(GreenSandWall, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(ParticleHistory, basicKinematicCollidingCloud);

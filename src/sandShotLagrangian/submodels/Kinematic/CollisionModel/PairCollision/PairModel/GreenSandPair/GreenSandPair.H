@@ -96,6 +96,12 @@ public:
 
     // Member Functions
 
+        //- The effective particle-particle parameters of the kernel
+        const contactLaw::contactParameters& parameters() const
+        {
+            return params_;
+        }
+
         //- Smallest Rayleigh time of the particles on all processors
         //  (VGREAT when there are none)
         scalar minRayleighTime() const;

@@ -39,44 +39,20 @@ Foam::GreenSandWall<CloudType>::GreenSandWall
 // * * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * //
 
 template<class CloudType>
-void Foam::GreenSandWall<CloudType>::evaluateSite
-(
-    typename CloudType::parcelType& p,
-    const point& site,
-    const WallSiteData<vector>& data,
-    const contactLaw::contactParameters& params
-) const
-{
-    // The mesh does not move, so a normal component of the wall's U is air
-    // passing a porous wall (a distributor, a screen), not wall motion:
-    // only the tangential part moves the contact (e.g. a turning ring)
-    const vector toSite(site - p.position());
-    const vector n(toSite/max(mag(toSite), VSMALL));
-    const vector& Uwall = data.wallData();
-    const vector UwallTangential(Uwall - (Uwall & n)*n);
-
-    touch(p, site, UwallTangential, params);
-}
-
-
-template<class CloudType>
 bool Foam::GreenSandWall<CloudType>::touch
 (
     typename CloudType::parcelType& p,
+    const contactLaw::body& b,
     const point& site,
     const vector& wallVelocity,
     const contactLaw::contactParameters& params,
+    const scalar dt,
     vector& force,
     vector& torque
 ) const
 {
     const contactLaw::contactGeometry g =
-        contactLaw::wallGeometry
-        (
-            contactBody(p),
-            toContact(site),
-            toContact(wallVelocity)
-        );
+        contactLaw::wallGeometry(b, toContact(site), toContact(wallVelocity));
 
     if (!g.touching())
     {
@@ -86,42 +62,20 @@ bool Foam::GreenSandWall<CloudType>::touch
     vector& record =
         p.collisionRecords().matchWallRecord
         (
-            site - p.position(),
-            pREff(p)
+            site - toFoam(b.position),
+            b.radius
         ).collisionData();
 
     contactLaw::vec3 history = toContact(record);
 
     const contactLaw::contactForces f =
-        contactLaw::greenSandContact
-        (
-            g,
-            params,
-            history,
-            this->owner().mesh().time().deltaTValue()
-        );
+        contactLaw::greenSandContact(g, params, history, dt);
 
     record = toFoam(history);
 
     force = toFoam(f.forceOnI);
     torque = toFoam(f.torqueOnI);
-    p.f() += force;
-    p.torque() += torque;
     return true;
-}
-
-
-template<class CloudType>
-void Foam::GreenSandWall<CloudType>::touch
-(
-    typename CloudType::parcelType& p,
-    const point& site,
-    const vector& wallVelocity,
-    const contactLaw::contactParameters& params
-) const
-{
-    vector force, torque;
-    touch(p, site, wallVelocity, params, force, torque);
 }
 
 
@@ -155,22 +109,9 @@ Foam::GreenSandWall<CloudType>::analyticWallSets() const
 
 
 template<class CloudType>
-void Foam::GreenSandWall<CloudType>::evaluateAnalyticWall
-(
-    typename CloudType::parcelType& p,
-    analyticWall& wall,
-    const scalar t
-) const
+const contactLaw::contactParameters&
+Foam::GreenSandWall<CloudType>::parameters(analyticWall& wall) const
 {
-    FixedList<point, analyticWall::maxSites> points;
-    FixedList<vector, analyticWall::maxSites> velocities;
-    const label nSites =
-        wall.sites(p.position(), pREff(p), t, points, velocities);
-    if (!nSites)
-    {
-        return;
-    }
-
     if (!wall.parametersSet())
     {
         if (wall.particleWall().empty())
@@ -200,27 +141,7 @@ void Foam::GreenSandWall<CloudType>::evaluateAnalyticWall
             );
         }
     }
-
-    for (label sitei = 0; sitei < nSites; ++sitei)
-    {
-        // A wall given by formula really moves: all of its velocity counts
-        vector force, torque;
-        if
-        (
-            touch
-            (
-                p,
-                points[sitei],
-                velocities[sitei],
-                wall.parameters(),
-                force,
-                torque
-            )
-        )
-        {
-            wall.addContact(p.position(), force, torque);
-        }
-    }
+    return wall.parameters();
 }
 
 
@@ -251,6 +172,98 @@ Foam::label Foam::GreenSandWall<CloudType>::nSubCycles() const
 
 
 template<class CloudType>
+void Foam::GreenSandWall<CloudType>::evaluateSites
+(
+    typename CloudType::parcelType& p,
+    const contactLaw::body& b,
+    const UList<point>& flatSitePoints,
+    const UList<vector>& flatSiteVelocities,
+    const UList<point>& sharpSitePoints,
+    const UList<vector>& sharpSiteVelocities,
+    const scalar t,
+    const scalar dt,
+    vector& force,
+    vector& torque
+) const
+{
+    force = Zero;
+    torque = Zero;
+    vector f, tau;
+
+    // The mesh does not move, so a normal component of the wall's U is air
+    // passing a porous wall (a distributor, a screen), not wall motion:
+    // only the tangential part moves the contact (e.g. a turning ring)
+    const point x(toFoam(b.position));
+    auto meshSite = [&]
+    (
+        const point& site,
+        const vector& Uwall,
+        const contactLaw::contactParameters& params
+    )
+    {
+        const vector toSite(site - x);
+        const vector n(toSite/max(mag(toSite), VSMALL));
+        if (touch(p, b, site, Uwall - (Uwall & n)*n, params, dt, f, tau))
+        {
+            force += f;
+            torque += tau;
+        }
+    };
+
+    forAll(flatSitePoints, sitei)
+    {
+        meshSite(flatSitePoints[sitei], flatSiteVelocities[sitei], params_);
+    }
+    forAll(sharpSitePoints, sitei)
+    {
+        meshSite
+        (
+            sharpSitePoints[sitei],
+            sharpSiteVelocities[sitei],
+            sharpParams_
+        );
+    }
+
+    const List<analyticWallsType*>& sets = analyticWallSets();
+    FixedList<point, analyticWall::maxSites> points;
+    FixedList<vector, analyticWall::maxSites> velocities;
+    for (analyticWallsType* set : sets)
+    {
+        set->noteSubStep(t);
+        for (analyticWall& wall : set->walls())
+        {
+            const label nSites =
+                wall.sites(x, b.radius, t, points, velocities);
+            for (label sitei = 0; sitei < nSites; ++sitei)
+            {
+                // A wall given by formula really moves: all of its
+                // velocity counts
+                if
+                (
+                    touch
+                    (
+                        p,
+                        b,
+                        points[sitei],
+                        velocities[sitei],
+                        parameters(wall),
+                        dt,
+                        f,
+                        tau
+                    )
+                )
+                {
+                    force += f;
+                    torque += tau;
+                    wall.addContact(x, f, tau);
+                }
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
 void Foam::GreenSandWall<CloudType>::evaluateWall
 (
     typename CloudType::parcelType& p,
@@ -260,36 +273,34 @@ void Foam::GreenSandWall<CloudType>::evaluateWall
     const List<WallSiteData<vector>>& sharpSiteData
 ) const
 {
-    forAll(flatSitePoints, sitei)
+    auto wallVelocities = [](const List<WallSiteData<vector>>& data)
     {
-        evaluateSite(p, flatSitePoints[sitei], flatSiteData[sitei], params_);
-    }
-
-    forAll(sharpSitePoints, sitei)
-    {
-        evaluateSite
-        (
-            p,
-            sharpSitePoints[sitei],
-            sharpSiteData[sitei],
-            sharpParams_
-        );
-    }
-
-    const List<analyticWallsType*>& sets = analyticWallSets();
-    if (sets.size())
-    {
-        // Within the collision sub-cycle the time is the sub-step's
-        const scalar t = this->owner().mesh().time().value();
-        for (analyticWallsType* set : sets)
+        vectorField U(data.size());
+        forAll(data, i)
         {
-            set->noteSubStep(t);
-            for (analyticWall& wall : set->walls())
-            {
-                evaluateAnalyticWall(p, wall, t);
-            }
+            U[i] = data[i].wallData();
         }
-    }
+        return U;
+    };
+
+    // Within the collision sub-cycle the time is the sub-step's
+    const Time& time = this->owner().mesh().time();
+    vector force, torque;
+    evaluateSites
+    (
+        p,
+        contactBody(p),
+        flatSitePoints,
+        wallVelocities(flatSiteData),
+        sharpSitePoints,
+        wallVelocities(sharpSiteData),
+        time.value(),
+        time.deltaTValue(),
+        force,
+        torque
+    );
+    p.f() += force;
+    p.torque() += torque;
 }
 
 

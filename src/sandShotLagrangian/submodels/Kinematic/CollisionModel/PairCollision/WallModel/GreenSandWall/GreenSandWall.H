@@ -51,6 +51,7 @@ SourceFiles
 
 #include "WallModel.H"
 #include "contactCoefficients.H"
+#include "contactGeometry.H"
 #include "AnalyticWalls.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -81,45 +82,24 @@ class GreenSandWall
 
     // Private Member Functions
 
-        //- Interaction with one wall site
-        void evaluateSite
-        (
-            typename CloudType::parcelType& p,
-            const point& site,
-            const WallSiteData<vector>& data,
-            const contactLaw::contactParameters& params
-        ) const;
-
-        //- One contact with a wall point moving at wallVelocity: the
-        //  kernel, the tangential record, the force and torque added to
-        //  the parcel (and returned); false when not touching
+        //- Touch one site with the kernel: the tangential record is the
+        //  parcel's, the body (its state) the caller's; false when apart
         bool touch
         (
             typename CloudType::parcelType& p,
+            const contactLaw::body& b,
             const point& site,
             const vector& wallVelocity,
             const contactLaw::contactParameters& params,
+            const scalar dt,
             vector& force,
             vector& torque
         ) const;
 
-        void touch
+        //- The parameters of an analytic wall (its own overrides)
+        const contactLaw::contactParameters& parameters
         (
-            typename CloudType::parcelType& p,
-            const point& site,
-            const vector& wallVelocity,
-            const contactLaw::contactParameters& params
-        ) const;
-
-        //- The cloud's analyticWalls function objects
-        const List<analyticWallsType*>& analyticWallSets() const;
-
-        //- Contact with one wall given by formula, at time t
-        void evaluateAnalyticWall
-        (
-            typename CloudType::parcelType& p,
-            analyticWall& wall,
-            const scalar t
+            analyticWall& wall
         ) const;
 
 
@@ -141,6 +121,10 @@ public:
 
     // Member Functions
 
+        //- The analytic wall sets (the cloud's analyticWalls function
+        //  objects), found once
+        const List<analyticWallsType*>& analyticWallSets() const;
+
         //- Effective contact radius of a particle
         virtual scalar pREff(const typename CloudType::parcelType& p) const;
 
@@ -158,6 +142,25 @@ public:
             const List<WallSiteData<vector>>& flatSiteData,
             const List<point>& sharpSitePoints,
             const List<WallSiteData<vector>>& sharpSiteData
+        ) const;
+
+        //- The contacts of a body standing for parcel p, its state given by
+        //  the caller (the fast engine's arrays): the mesh sites, flat and
+        //  sharp, with the wall velocity of each, then every analytic wall
+        //  at time t. Returns the summed force and torque on the body; p
+        //  keeps the tangential records
+        void evaluateSites
+        (
+            typename CloudType::parcelType& p,
+            const contactLaw::body& b,
+            const UList<point>& flatSitePoints,
+            const UList<vector>& flatSiteVelocities,
+            const UList<point>& sharpSitePoints,
+            const UList<vector>& sharpSiteVelocities,
+            const scalar t,
+            const scalar dt,
+            vector& force,
+            vector& torque
         ) const;
 };
 

@@ -1,0 +1,26 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Typedef
+    Foam::sandShotCloud
+
+Description
+    The sand cloud of sandShotFoam: SandShotCloud over OpenFOAM's
+    basicKinematicCollidingCloud (whose sub-model tables it uses).
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sandShotCloud_H
+#define sandShotCloud_H
+
+#include "basicKinematicCollidingCloud.H"
+#include "SandShotCloud.H"
+
+namespace Foam
+{
+    typedef SandShotCloud<basicKinematicCollidingCloud> sandShotCloud;
+}
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,971 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+\*---------------------------------------------------------------------------*/
+
+#include "GreenSandFast.H"
+#include "greenSandContact.H"
+#include "contactLawConversion.H"
+#include "wallPolyPatch.H"
+#include "cyclicPolyPatch.H"
+#include "subCycleTime.H"
+#include "SortableList.H"
+
+#include <algorithm>
+#include <cmath>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::GreenSandFast<CloudType>::GreenSandFast
+(
+    const dictionary& dict,
+    CloudType& owner
+)
+:
+    CollisionModel<CloudType>(dict, owner, typeName),
+    pair_(this->coeffDict(), owner),
+    wall_(this->coeffDict(), owner),
+    maxInteractionDistance_
+    (
+        this->coeffDict().template get<scalar>("maxInteractionDistance")
+    ),
+    skin_
+    (
+        this->coeffDict().template getOrDefault<scalar>("skin", 0.25)
+       *maxInteractionDistance_
+    ),
+    wallBinSize_(0),
+    wallBinOrigin_(Zero),
+    wallBinsX_(0),
+    wallBinsY_(0),
+    wallBinsZ_(0),
+    wallBinsBuilt_(false),
+    emptyFaces_(),
+    nReal_(0),
+    rebuilds_(0),
+    steps_(0)
+{
+    const dictionary& coeffs = this->coeffDict();
+
+    if (maxInteractionDistance_ <= 0)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "maxInteractionDistance = " << maxInteractionDistance_
+            << " in dictionary " << coeffs.name() << " must be positive"
+            << " (the largest particle diameter)" << nl
+            << exit(FatalIOError);
+    }
+    if (skin_ <= 0 || skin_ > maxInteractionDistance_)
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "skin = " << skin_/maxInteractionDistance_
+            << " in dictionary " << coeffs.name() << " must be in (0, 1]"
+            << " (a fraction of maxInteractionDistance)" << nl
+            << exit(FatalIOError);
+    }
+    if
+    (
+        coeffs.subDict(pair_.type() + "Coeffs").found("forceRampTime")
+    )
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "forceRampTime in " << coeffs.name() << '.'
+            << pair_.type() << "Coeffs is not supported by " << typeName
+            << " (use pairCollision)" << nl << exit(FatalIOError);
+    }
+}
+
+
+template<class CloudType>
+Foam::GreenSandFast<CloudType>::GreenSandFast
+(
+    const GreenSandFast<CloudType>& cm
+)
+:
+    CollisionModel<CloudType>(cm),
+    pair_(cm.pair_),
+    wall_(cm.wall_)
+{
+    NotImplemented;
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::buildWallBins()
+{
+    const polyMesh& mesh = this->owner().mesh();
+
+    // A particle within its radius of a face, having moved at most half the
+    // skin since the last rebuild, was within reach of it then
+    const scalar reach = 0.5*maxInteractionDistance_ + skin_;
+    wallBinSize_ = maxInteractionDistance_ + skin_;
+
+    const boundBox meshBox(mesh.points(), false);
+    wallBinOrigin_ = meshBox.min() - reach*vector::one;
+    const vector span(meshBox.span() + 2*reach*vector::one);
+    wallBinsX_ = max(label(std::ceil(span.x()/wallBinSize_)), 1);
+    wallBinsY_ = max(label(std::ceil(span.y()/wallBinSize_)), 1);
+    wallBinsZ_ = max(label(std::ceil(span.z()/wallBinSize_)), 1);
+
+    std::unordered_map<label, DynamicList<label>> bins;
+    label nFaces = 0;
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (!isA<wallPolyPatch>(patch))
+        {
+            continue;
+        }
+        forAll(patch, patchFacei)
+        {
+            const label facei = patch.start() + patchFacei;
+            const boundBox faceBox(mesh.points(), mesh.faces()[facei], false);
+            const point lo(faceBox.min() - reach*vector::one - wallBinOrigin_);
+            const point hi(faceBox.max() + reach*vector::one - wallBinOrigin_);
+            const label i0 = max(label(lo.x()/wallBinSize_), 0);
+            const label j0 = max(label(lo.y()/wallBinSize_), 0);
+            const label k0 = max(label(lo.z()/wallBinSize_), 0);
+            const label i1 = min(label(hi.x()/wallBinSize_), wallBinsX_ - 1);
+            const label j1 = min(label(hi.y()/wallBinSize_), wallBinsY_ - 1);
+            const label k1 = min(label(hi.z()/wallBinSize_), wallBinsZ_ - 1);
+            for (label k = k0; k <= k1; ++k)
+            {
+                for (label j = j0; j <= j1; ++j)
+                {
+                    for (label i = i0; i <= i1; ++i)
+                    {
+                        bins[i + wallBinsX_*(j + wallBinsY_*k)].append(nFaces);
+                    }
+                }
+            }
+            // Planar when every point lies on the plane of centre and
+            // normal to within 1e-9 of the face's size
+            const face& f = mesh.faces()[facei];
+            const vector normal(normalised(mesh.faceAreas()[facei]));
+            const point& centre = mesh.faceCentres()[facei];
+            bool planar = true;
+            for (const label pointi : f)
+            {
+                planar = planar
+                 && mag((mesh.points()[pointi] - centre) & normal)
+                  < 1e-9*faceBox.mag();
+            }
+            wallFace_.push_back(facei);
+            wallPatch_.push_back(patch.index());
+            wallNormal_.push_back(normal);
+            wallCentre_.push_back(centre);
+            wallPlanar_.push_back(planar);
+            ++nFaces;
+        }
+    }
+
+    for (auto& bin : bins)
+    {
+        wallBinFaces_[bin.first].transfer(bin.second);
+    }
+    wallBinsBuilt_ = true;
+
+    Info<< "    greenSandFast: " << nFaces << " wall faces in "
+        << wallBinFaces_.size() << " bins of " << wallBinSize_ << " m"
+        << endl;
+}
+
+
+template<class CloudType>
+Foam::label Foam::GreenSandFast<CloudType>::wallBin(const point& x) const
+{
+    const vector rel((x - wallBinOrigin_)/wallBinSize_);
+    if (rel.x() < 0 || rel.y() < 0 || rel.z() < 0)
+    {
+        return -1;
+    }
+    const label i = label(rel.x());
+    const label j = label(rel.y());
+    const label k = label(rel.z());
+    if (i >= wallBinsX_ || j >= wallBinsY_ || k >= wallBinsZ_)
+    {
+        return -1;
+    }
+    return i + wallBinsX_*(j + wallBinsY_*k);
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::findCyclics()
+{
+    const polyMesh& mesh = this->owner().mesh();
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (!isA<cyclicPolyPatch>(patch) || patch.empty())
+        {
+            continue;
+        }
+        const cyclicPolyPatch& cyclic = refCast<const cyclicPolyPatch>(patch);
+        const cyclicPolyPatch& other = cyclic.neighbPatch();
+        const vector normal(normalised(patch.faceAreas()[0]));
+        bool planar = cyclic.parallel();
+        forAll(patch, facei)
+        {
+            planar = planar
+             && (vector(normalised(patch.faceAreas()[facei])) & normal)
+              > 1 - 1e-9;
+        }
+        if (!planar)
+        {
+            FatalIOErrorInFunction(this->coeffDict())
+                << typeName << " takes planar, translational cyclic patches;"
+                << " patch " << patch.name() << " is not (use pairCollision"
+                << " in " << this->dict().name() << ')' << nl
+                << exit(FatalIOError);
+        }
+        cyclicPoint_.push_back(patch.faceCentres()[0]);
+        cyclicNormal_.push_back(normal);
+        cyclicShift_.push_back
+        (
+            other.faceCentres()[0] - patch.faceCentres()[0]
+        );
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::buildGhosts(const double reach)
+{
+    using contactLaw::vec3;
+
+    const label nPeriodic = label(cyclicPoint_.size());
+    auto resize = [&](const label n)
+    {
+        x_.resize(n); U_.resize(n); L_.resize(n); F_.resize(n); T_.resize(n);
+        r_.resize(n); m_.resize(n); invI_.resize(n);
+        realOf_.resize(n); shift_.resize(n); identity_.resize(n);
+    };
+    resize(nReal_);
+    for (label i = 0; i < nReal_; ++i)
+    {
+        realOf_[i] = i;
+        shift_[i] = vec3();
+        identity_[i] = i;
+    }
+
+    // Patch by patch over reals and the images so far: a particle in a
+    // corner of two periodic directions gets the diagonal image too
+    for (label c = 0; c < nPeriodic; ++c)
+    {
+        const vec3 point = toContact(cyclicPoint_[c]);
+        const vec3 normal = toContact(cyclicNormal_[c]);
+        const vec3 shift = toContact(cyclicShift_[c]);
+        const label n = label(x_.size());
+        for (label i = 0; i < n; ++i)
+        {
+            const double inside = dot(point - x_[i], normal);
+            if (inside < 0 || inside >= reach)
+            {
+                continue;
+            }
+            const label g = label(x_.size());
+            resize(g + 1);
+            const label real = realOf_[i];
+            realOf_[g] = real;
+            shift_[g] = shift_[i] + shift;
+            identity_[g] =
+                real + (((identity_[i] >> 32)*(nPeriodic + 1) + c + 1) << 32);
+            r_[g] = r_[real];
+            m_[g] = m_[real];
+            invI_[g] = invI_[real];
+            x_[g] = x_[real] + shift_[g];
+            U_[g] = U_[real];
+            L_[g] = L_[real];
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::moveGhosts()
+{
+    const label n = label(x_.size());
+    for (label g = nReal_; g < n; ++g)
+    {
+        const label real = realOf_[g];
+        x_[g] = x_[real] + shift_[g];
+        U_[g] = U_[real];
+        L_[g] = L_[real];
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::buildNeighbours(const bool fromRecords)
+{
+    using contactLaw::vec3;
+
+    double rMax = 0;
+    for (label i = 0; i < nReal_; ++i)
+    {
+        rMax = std::max(rMax, r_[i]);
+    }
+
+    // The images of this build; the old list's entries are matched by
+    // identity, as the images are numbered anew
+    const std::vector<int64_t> oldIdentity(identity_);
+    buildGhosts(2*rMax + skin_);
+    const label n = label(x_.size());
+
+    // Uniform grid of cells at least one cut-off wide over the particles
+    vec3 lo = n ? x_[0] : vec3();
+    vec3 hi = lo;
+    for (label i = 0; i < n; ++i)
+    {
+        lo = vec3(std::min(lo.x, x_[i].x), std::min(lo.y, x_[i].y),
+            std::min(lo.z, x_[i].z));
+        hi = vec3(std::max(hi.x, x_[i].x), std::max(hi.y, x_[i].y),
+            std::max(hi.z, x_[i].z));
+    }
+    double cell = 2*rMax + skin_;
+    auto count = [&](double c, double extent)
+    {
+        return label(extent/c) + 1;
+    };
+    label nx = count(cell, hi.x - lo.x);
+    label ny = count(cell, hi.y - lo.y);
+    label nz = count(cell, hi.z - lo.z);
+    while (double(nx)*ny*nz > 8.0*n + 64)
+    {
+        // A dilute cloud: fewer, larger cells
+        cell *= 1.26;
+        nx = count(cell, hi.x - lo.x);
+        ny = count(cell, hi.y - lo.y);
+        nz = count(cell, hi.z - lo.z);
+    }
+
+    std::vector<label> cellOf(n);
+    std::vector<label> cellStart(nx*ny*nz + 1, 0);
+    for (label i = 0; i < n; ++i)
+    {
+        const label ci = label((x_[i].x - lo.x)/cell);
+        const label cj = label((x_[i].y - lo.y)/cell);
+        const label ck = label((x_[i].z - lo.z)/cell);
+        cellOf[i] = ci + nx*(cj + ny*ck);
+        ++cellStart[cellOf[i] + 1];
+    }
+    for (label c = 0; c < nx*ny*nz; ++c)
+    {
+        cellStart[c + 1] += cellStart[c];
+    }
+    std::vector<label> cellItems(n);
+    {
+        std::vector<label> fill(cellStart.begin(), cellStart.end() - 1);
+        for (label i = 0; i < n; ++i)
+        {
+            cellItems[fill[cellOf[i]]++] = i;
+        }
+    }
+
+    std::vector<label> start(nReal_ + 1, 0);
+    std::vector<label> nbr;
+    std::vector<vec3> history;
+    nbr.reserve(nbr_.size() + n);
+    history.reserve(nbr_.size() + n);
+
+    for (label i = 0; i < nReal_; ++i)
+    {
+        const label c = cellOf[i];
+        const label ci = c % nx;
+        const label cj = (c/nx) % ny;
+        const label ck = c/(nx*ny);
+
+        for (label dk = -1; dk <= 1; ++dk)
+        {
+            const label k = ck + dk;
+            if (k < 0 || k >= nz) continue;
+            for (label dj = -1; dj <= 1; ++dj)
+            {
+                const label j = cj + dj;
+                if (j < 0 || j >= ny) continue;
+                for (label di = -1; di <= 1; ++di)
+                {
+                    const label ii = ci + di;
+                    if (ii < 0 || ii >= nx) continue;
+                    const label cc = ii + nx*(j + ny*k);
+                    for (label q = cellStart[cc]; q < cellStart[cc + 1]; ++q)
+                    {
+                        const label other = cellItems[q];
+                        if (other <= i) continue;
+                        const vec3 d = x_[i] - x_[other];
+                        const double reach = r_[i] + r_[other] + skin_;
+                        if (dot(d, d) < reach*reach)
+                        {
+                            nbr.push_back(other);
+                            history.push_back(vec3());
+                        }
+                    }
+                }
+            }
+        }
+        start[i + 1] = label(nbr.size());
+
+        // Carry the histories over: the rows are short, the search is per
+        // rebuild, not per pair and sub-step
+        if (fromRecords)
+        {
+            const auto& records = parcels_[i]->collisionRecords().pairRecords();
+            if (records.size())
+            {
+                for (label k = start[i]; k < start[i + 1]; ++k)
+                {
+                    const parcelType& pj = *parcels_[realOf_[nbr[k]]];
+                    for (const auto& rec : records)
+                    {
+                        if
+                        (
+                            rec.origIdOfOther() == pj.origId()
+                         && rec.origProcOfOther() == pj.origProc()
+                        )
+                        {
+                            history[k] = toContact(rec.collisionData());
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+        else
+        {
+            for (label k = start[i]; k < start[i + 1]; ++k)
+            {
+                for (label q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+                {
+                    if (oldIdentity[nbr_[q]] == identity_[nbr[k]])
+                    {
+                        history[k] = history_[q];
+                        break;
+                    }
+                }
+            }
+        }
+    }
+
+    nbrStart_.swap(start);
+    nbr_.swap(nbr);
+    history_.swap(history);
+
+    xBuild_.assign(x_.begin(), x_.begin() + nReal_);
+    for (label i = 0; i < nReal_; ++i)
+    {
+        const label bin = wallBin(toFoam(x_[i]));
+        const auto iter = wallBinFaces_.find(bin);
+        wallCandidates_[i] =
+            (bin < 0 || iter == wallBinFaces_.end())
+          ? &emptyFaces_
+          : &iter->second;
+    }
+
+    ++rebuilds_;
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::contactForces
+(
+    const scalar t,
+    const scalar h,
+    const label s,
+    const bool last
+)
+{
+    using contactLaw::vec3;
+
+    const label n = nReal_;
+    const contactLaw::contactParameters& params = pair_.parameters();
+
+    std::fill(F_.begin(), F_.end(), vec3());
+    std::fill(T_.begin(), T_.end(), vec3());
+
+    auto bodyOf = [&](const label i)
+    {
+        contactLaw::body b;
+        b.position = x_[i];
+        b.velocity = U_[i];
+        b.omega = invI_[i]*L_[i];
+        b.radius = r_[i];
+        b.mass = m_[i];
+        return b;
+    };
+
+    // Particle-particle: the pairs of the list, each history in place
+    for (label i = 0; i < n; ++i)
+    {
+        const label k1 = nbrStart_[i + 1];
+        for (label k = nbrStart_[i]; k < k1; ++k)
+        {
+            const label j = nbr_[k];
+            const vec3 d = x_[i] - x_[j];
+            const double touch = r_[i] + r_[j];
+            if (dot(d, d) >= touch*touch)
+            {
+                history_[k] = vec3();
+                continue;
+            }
+
+            const contactLaw::contactGeometry g =
+                contactLaw::pairGeometry(bodyOf(i), bodyOf(j));
+            const contactLaw::contactForces f =
+                contactLaw::greenSandContact(g, params, history_[k], h);
+
+            F_[i] = F_[i] + f.forceOnI;
+            T_[i] = T_[i] + f.torqueOnI;
+            if (j < n)
+            {
+                // An image's own particle gets its share from its own pair
+                F_[j] = F_[j] - f.forceOnI;
+                T_[j] = T_[j] + f.torqueOnJ;
+            }
+        }
+    }
+
+    // Particle-wall: mesh sites as PairCollision classifies them, and the
+    // walls given by formula, all through greenSandWall
+    const polyMesh& mesh = this->owner().mesh();
+    const faceList& faces = mesh.faces();
+    const pointField& points = mesh.points();
+    const polyBoundaryMesh& patches = mesh.boundaryMesh();
+    const volVectorField::Boundary& Uwall = this->owner().U().boundaryField();
+    const bool analytic = wall_.analyticWallSets().size() > 0;
+
+    // As OpenFOAM's PairCollision
+    const scalar cosPhiMinFlatWall = 1 - SMALL;
+    const scalar flatWallDuplicateExclusion = Foam::sqrt(1 - cosPhiMinFlatWall);
+
+    DynamicList<point> flatPoints, otherPoints, sharpPoints;
+    DynamicList<vector> flatU, otherU, sharpU;
+    DynamicList<scalar> flatExclusion, otherDistances, sharpExclusion;
+
+    auto duplicate = [](const UList<point>& list, const point& x,
+        const UList<scalar>& tolSqr)
+    {
+        forAll(list, i)
+        {
+            if (magSqr(list[i] - x) < tolSqr[i]) return true;
+        }
+        return false;
+    };
+
+    for (label i = 0; i < n; ++i)
+    {
+        const labelList& candidates = *wallCandidates_[i];
+        if (candidates.empty() && !analytic)
+        {
+            if (!last && wallTouched_[i] >= s - 1)
+            {
+                // Drop the records no contact touched, as after a
+                // pairCollision sub-step
+                parcels_[i]->collisionRecords().update();
+            }
+            continue;
+        }
+
+        const point pos(toFoam(x_[i]));
+        const scalar r = r_[i];
+        flatPoints.clear(); flatU.clear(); flatExclusion.clear();
+        otherPoints.clear(); otherU.clear(); otherDistances.clear();
+        sharpPoints.clear(); sharpU.clear(); sharpExclusion.clear();
+
+        for (const label w : candidates)
+        {
+            // Apart from the face's plane by a radius: no contact
+            const vector& normal = wallNormal_[w];
+            const scalar height = (pos - wallCentre_[w]) & normal;
+            if (mag(height) >= r)
+            {
+                continue;
+            }
+
+            const label facei = wallFace_[w];
+            const face& f = faces[facei];
+
+            // A planar face: the projection, when inside every edge, is
+            // the nearest point; else (an edge or corner) OpenFOAM's
+            pointHit nearest(false, pos, GREAT, false);
+            bool inside = wallPlanar_[w];
+            const point projection(pos - height*normal);
+            for (label e = 0; inside && e < f.size(); ++e)
+            {
+                const point& a = points[f[e]];
+                const point& b = points[f.nextLabel(e)];
+                inside = (((b - a) ^ (projection - a)) & normal) >= 0;
+            }
+            if (inside)
+            {
+                nearest = pointHit(true, projection, mag(height), false);
+            }
+            else
+            {
+                nearest = f.nearestPoint(pos, points);
+            }
+            if (nearest.distance() >= r)
+            {
+                continue;
+            }
+            const point& nearPt = nearest.rawPoint();
+            const vector toWall(normalised(nearPt - pos));
+            const scalar alignment = normal & toWall;
+            const label patchi = wallPatch_[w];
+            const vector& Uw =
+                Uwall[patchi][facei - patches[patchi].start()];
+
+            if (alignment > cosPhiMinFlatWall)
+            {
+                bool dup = false;
+                forAll(flatPoints, q)
+                {
+                    if
+                    (
+                        magSqr(flatPoints[q] - nearPt)
+                      < sqr(r*flatWallDuplicateExclusion)
+                    )
+                    {
+                        dup = true;
+                        break;
+                    }
+                }
+                if (!dup)
+                {
+                    flatPoints.append(nearPt);
+                    flatU.append(Uw);
+                    flatExclusion.append(sqr(r) - sqr(nearest.distance()));
+                }
+            }
+            else
+            {
+                otherPoints.append(nearPt);
+                otherU.append(Uw);
+                otherDistances.append(nearest.distance());
+            }
+        }
+
+        if (otherPoints.size())
+        {
+            // Nearest first, so that a group gathers around its closest
+            const labelList order(sortedOrder(otherDistances));
+            for (const label q : order)
+            {
+                const point& otherPt = otherPoints[q];
+                if
+                (
+                    !duplicate(flatPoints, otherPt, flatExclusion)
+                 && !duplicate(sharpPoints, otherPt, sharpExclusion)
+                )
+                {
+                    sharpPoints.append(otherPt);
+                    sharpU.append(otherU[q]);
+                    sharpExclusion.append(sqr(r) - sqr(otherDistances[q]));
+                }
+            }
+        }
+
+        if (flatPoints.size() || sharpPoints.size() || analytic)
+        {
+            vector force, torque;
+            wall_.evaluateSites
+            (
+                *parcels_[i],
+                bodyOf(i),
+                flatPoints,
+                flatU,
+                sharpPoints,
+                sharpU,
+                t,
+                h,
+                force,
+                torque
+            );
+            F_[i] = F_[i] + toContact(force);
+            T_[i] = T_[i] + toContact(torque);
+            wallTouched_[i] = s;
+        }
+
+        if (!last && wallTouched_[i] >= s - 1)
+        {
+            parcels_[i]->collisionRecords().update();
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::writeRecords()
+{
+    const label n = nReal_;
+    for (label i = 0; i < n; ++i)
+    {
+        parcelType& pi = *parcels_[i];
+        for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
+        {
+            const contactLaw::vec3& h = history_[k];
+            if (h.x == 0 && h.y == 0 && h.z == 0)
+            {
+                continue;
+            }
+            const label j = nbr_[k];
+            parcelType& pj = *parcels_[realOf_[j]];
+            pi.collisionRecords().matchPairRecord
+            (
+                pj.origProc(),
+                pj.origId()
+            ).collisionData() = toFoam(h);
+            if (j >= n)
+            {
+                // With an image: its particle keeps its own pair's record
+                continue;
+            }
+            pj.collisionRecords().matchPairRecord
+            (
+                pi.origProc(),
+                pi.origId()
+            ).collisionData() = -toFoam(h);
+        }
+    }
+
+    // As after a pairCollision sub-step: what no contact touched goes
+    for (label i = 0; i < n; ++i)
+    {
+        parcels_[i]->collisionRecords().update();
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+template<class CloudType>
+Foam::label Foam::GreenSandFast<CloudType>::nSubCycles() const
+{
+    return pair_.nSubCycles();
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::collide()
+{
+    FatalErrorInFunction
+        << typeName << " moves the particles itself, once per fluid step;"
+        << " it needs the cloud of sandShotFoam (sandShotCloud), which"
+        << " calls its advance(). Use pairCollision with this solver."
+        << nl << exit(FatalError);
+}
+
+
+template<class CloudType>
+template<class TrackCloudType>
+void Foam::GreenSandFast<CloudType>::advance
+(
+    TrackCloudType& cloud,
+    typename parcelType::trackingData& td
+)
+{
+    using contactLaw::vec3;
+
+    if (Pstream::parRun())
+    {
+        FatalIOErrorInFunction(this->coeffDict())
+            << typeName << " runs serially so far; select pairCollision"
+            << " as collisionModel in " << this->dict().name()
+            << " for a parallel run" << nl << exit(FatalIOError);
+    }
+
+    const Time& time = this->owner().db().time();
+    const polyMesh& mesh = this->owner().mesh();
+    const scalar deltaT = time.deltaTValue();
+    const label nSub = nSubCycles();
+    const scalar h = deltaT/nSub;
+
+    if (!wallBinsBuilt_)
+    {
+        buildWallBins();
+        findCyclics();
+    }
+
+    // Gather
+    parcels_.clear();
+    for (parcelType& p : cloud)
+    {
+        parcels_.push_back(&p);
+    }
+    const label n = label(parcels_.size());
+    nReal_ = n;
+    x_.resize(n); x0_.resize(n); U_.resize(n); L_.resize(n);
+    F_.resize(n); T_.resize(n);
+    r_.resize(n); m_.resize(n); invI_.resize(n);
+    identity_.assign(n, -1);
+    aCoupled_.resize(n); aNonCoupled_.resize(n); dUTrans_.resize(n);
+    bCoupled_.resize(n); massEff_.resize(n);
+    wallCandidates_.resize(n);
+    wallTouched_.assign(n, 0);
+
+    const auto& forces = cloud.forces();
+    for (label i = 0; i < n; ++i)
+    {
+        parcelType& p = *parcels_[i];
+        x_[i] = toContact(p.position());
+        x0_[i] = x_[i];
+        U_[i] = toContact(p.U());
+        L_[i] = toContact(p.angularMomentum());
+        F_[i] = toContact(p.f());
+        T_[i] = toContact(p.torque());
+        r_[i] = 0.5*p.d();
+        m_[i] = p.mass();
+        invI_[i] = 1/p.momentOfInertia();
+
+        if (p.d() > maxInteractionDistance_*(1 + 1e-9))
+        {
+            FatalIOErrorInFunction(this->coeffDict())
+                << "A particle of diameter " << p.d() << " m is larger than"
+                << " maxInteractionDistance = " << maxInteractionDistance_
+                << " m in " << this->coeffDict().name() << nl
+                << exit(FatalIOError);
+        }
+
+        // The air's force at the start of the step, held over it
+        p.setCellValues(cloud, td);
+        const scalar Re = p.Re(td);
+        const forceSuSp Fcp =
+            forces.calcCoupled(p, td, deltaT, m_[i], Re, td.muc());
+        const forceSuSp Fncp =
+            forces.calcNonCoupled(p, td, deltaT, m_[i], Re, td.muc());
+        massEff_[i] = forces.massEff(p, td, m_[i]);
+        aCoupled_[i] = (Fcp.Sp()*td.Uc() + Fcp.Su())/massEff_[i];
+        bCoupled_[i] = Fcp.Sp()/massEff_[i];
+        aNonCoupled_[i] = Fncp.Su()/massEff_[i];
+        dUTrans_[i] = Zero;
+    }
+
+    buildNeighbours(true);
+    const label rebuilds0 = rebuilds_;
+
+    // The sub-steps, on the arrays
+    const auto& integrator = cloud.UIntegrator();
+    const double halfSkinSqr = 0.25*skin_*skin_;
+
+    auto subStep = [&](const label s)
+    {
+        double maxMoveSqr = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            const double halfKick = 0.5*h/m_[i];
+            U_[i] = U_[i] + halfKick*F_[i];
+            L_[i] = L_[i] + 0.5*h*T_[i];
+
+            const vector U(toFoam(U_[i]));
+            const vector dU =
+                integrator.delta
+                (
+                    U,
+                    h,
+                    aCoupled_[i] + aNonCoupled_[i],
+                    bCoupled_[i]
+                );
+            dUTrans_[i] -= massEff_[i]*(dU - aNonCoupled_[i]*h);
+            U_[i] = U_[i] + toContact(dU);
+
+            x_[i] = x_[i] + h*U_[i];
+            const vec3 moved = x_[i] - xBuild_[i];
+            maxMoveSqr = std::max(maxMoveSqr, dot(moved, moved));
+        }
+
+        if (maxMoveSqr > halfSkinSqr)
+        {
+            buildNeighbours(false);
+        }
+        else
+        {
+            moveGhosts();
+        }
+
+        contactForces(time.value(), h, s, s == nSub);
+
+        for (label i = 0; i < n; ++i)
+        {
+            U_[i] = U_[i] + (0.5*h/m_[i])*F_[i];
+            L_[i] = L_[i] + 0.5*h*T_[i];
+        }
+    };
+
+    if (nSub > 1)
+    {
+        subCycleTime subCycle(const_cast<Time&>(time), nSub);
+        label s = 0;
+        while (!(++subCycle).end())
+        {
+            subStep(++s);
+        }
+        subCycle.endSubCycle();
+    }
+    else
+    {
+        subStep(1);
+    }
+
+    writeRecords();
+
+    // Scatter; the air's momentum into the cell of the start of the step
+    const bool coupled = cloud.solution().coupled();
+    std::unordered_map<uint64_t, vector> velocity;
+    velocity.reserve(n);
+    for (label i = 0; i < n; ++i)
+    {
+        parcelType& p = *parcels_[i];
+        p.angularMomentum() = toFoam(L_[i]);
+        p.f() = toFoam(F_[i]);
+        p.torque() = toFoam(T_[i]);
+
+        if (coupled)
+        {
+            cloud.UTrans()[p.cell()] += p.nParticle()*dUTrans_[i];
+            cloud.UCoeff()[p.cell()] +=
+                p.nParticle()*bCoupled_[i]*massEff_[i]*deltaT;
+        }
+
+        // Tracked once, at the velocity that lands it where the arrays have
+        // it; its own velocity is given back after
+        p.U() = toFoam((1.0/deltaT)*(x_[i] - x0_[i]));
+        velocity[(uint64_t(uint32_t(p.origProc())) << 32)
+            | uint32_t(p.origId())] = toFoam(U_[i]);
+    }
+
+    // Track with the air's forces off: they are in the velocity already
+    {
+        PtrList<ParticleForce<typename CloudType::kinematicCloudType>> saved;
+        saved.transfer(cloud.forces());
+        td.part() = parcelType::trackingData::tpLinearTrack;
+        Cloud<parcelType>& base = cloud;
+        base.move(cloud, td, deltaT);
+        cloud.forces().transfer(saved);
+    }
+
+    for (parcelType& p : cloud)
+    {
+        const auto iter =
+            velocity.find
+            (
+                (uint64_t(uint32_t(p.origProc())) << 32)
+              | uint32_t(p.origId())
+            );
+        if (iter != velocity.end())
+        {
+            p.U() = iter->second;
+        }
+        if (mesh.nSolutionD() < 3)
+        {
+            meshTools::constrainDirection(mesh, mesh.solutionD(), p.U());
+        }
+    }
+
+    ++steps_;
+    Info<< "    greenSandFast: " << nSub << " sub-steps, " << n
+        << " particles, " << nbr_.size() << " listed pairs, "
+        << rebuilds_ - rebuilds0 << " list rebuilds" << endl;
+}
+
+
+// ************************************************************************* //

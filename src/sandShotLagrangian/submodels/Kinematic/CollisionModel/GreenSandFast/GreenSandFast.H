@@ -1,0 +1,260 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Class
+    Foam::GreenSandFast
+
+Group
+    grpLagrangianIntermediateCollisionSubModels
+
+Description
+    The fast collision engine: the same green-sand contact law
+    (contactLaw::greenSandContact, with the coefficients of greenSandPair and
+    greenSandWall) advanced on contiguous per-particle arrays.
+
+    pairCollision tracks every parcel through the mesh at every collision
+    sub-step, evaluates each position from barycentric coordinates for every
+    pair and searches the parcels' collision records for every pair. Here,
+    once per fluid step:
+      - the parcels are gathered into arrays (position, velocity, angular
+        momentum, force, torque) and the air's force on each is evaluated
+        once, frozen over the fluid step (the coupling interval of CFD-DEM
+        codes): explicit part and implicit drag coefficient, integrated per
+        sub-step by the cloud's own velocity integration scheme;
+      - the sub-steps run on the arrays (velocity Verlet as OpenFOAM's
+        CollidingCloud: half kick, drift, contact forces, half kick), with a
+        Verlet neighbour list on a uniform grid (rebuilt when a particle has
+        moved half the skin) that keeps each pair's tangential history in
+        the list itself, so no record is searched per pair; the wall faces
+        are binned once and each particle keeps its candidate faces from the
+        last rebuild; flat and sharp wall sites are classified as
+        OpenFOAM's PairCollision does and evaluated by greenSandWall, which
+        also touches the walls given by formula (analyticWalls);
+      - the parcels are tracked once through the mesh to their new
+        positions (patch interactions, vents and processor transfers as
+        before), and the pair histories are written back to the parcels'
+        collision records, so results restart and the two engines share
+        files.
+    The momentum given to the air is summed over the sub-steps into the
+    parcel's cell at the start of the fluid step.
+
+    Translational cyclic patches are periodic images of the particles near
+    them (ghosts that lend their state to contacts). Serial only so far: in
+    a parallel run it stops with a clear error (use pairCollision there).
+
+Usage
+    In the cloud's subModels, the same coefficients as pairCollision:
+    \verbatim
+    collisionModel greenSandFast;
+
+    greenSandFastCoeffs
+    {
+        maxInteractionDistance  4e-3;   // largest particle diameter [m]
+        skin                    0.25;   // of maxInteractionDistance
+        greenSandPairCoeffs { ... }     // as for pairCollision
+        greenSandWallCoeffs { ... }
+    }
+    \endverbatim
+
+SourceFiles
+    GreenSandFast.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef GreenSandFast_H
+#define GreenSandFast_H
+
+#include "CollisionModel.H"
+#include "GreenSandPair.H"
+#include "GreenSandWall.H"
+#include "contactGeometry.H"
+
+#include <unordered_map>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<class CloudType>
+class GreenSandFast
+:
+    public CollisionModel<CloudType>
+{
+public:
+
+    typedef typename CloudType::parcelType parcelType;
+
+
+private:
+
+    // Private data
+
+        //- Particle-particle law and the sub-step count
+        GreenSandPair<CloudType> pair_;
+
+        //- Particle-wall law (mesh sites and analytic walls)
+        GreenSandWall<CloudType> wall_;
+
+        //- Largest particle diameter [m]
+        scalar maxInteractionDistance_;
+
+        //- Neighbour-list skin [m]
+        scalar skin_;
+
+
+        // Wall faces, binned once
+
+            scalar wallBinSize_;
+            point wallBinOrigin_;
+            label wallBinsX_, wallBinsY_, wallBinsZ_;
+            std::unordered_map<label, labelList> wallBinFaces_;
+
+            //- Per binned face (the bins hold indices into these): its mesh
+            //  label, patch, unit normal, centre, and whether it is planar
+            //  (then a projection inside its edges is its nearest point)
+            std::vector<label> wallFace_, wallPatch_;
+            std::vector<vector> wallNormal_, wallCentre_;
+            std::vector<bool> wallPlanar_;
+            bool wallBinsBuilt_;
+            const labelList emptyFaces_;
+
+
+        // Periodic images: for each translational cyclic patch its plane
+        // (a point, the outward unit normal) and the shift that takes a
+        // particle near it to its image beyond the neighbour patch
+
+            std::vector<vector> cyclicPoint_, cyclicNormal_, cyclicShift_;
+
+
+        // The particles of the fluid step: the real ones first, then the
+        // images (ghosts), which only lend their state to contacts
+
+            std::vector<parcelType*> parcels_;
+            label nReal_;
+            std::vector<label> realOf_;
+            std::vector<contactLaw::vec3> shift_;
+            std::vector<int64_t> identity_;
+            std::vector<contactLaw::vec3> x_, x0_, U_, L_, F_, T_, xBuild_;
+            std::vector<double> r_, m_, invI_;
+
+            // Air's force, frozen over the fluid step
+            std::vector<vector> aCoupled_, aNonCoupled_, dUTrans_;
+            std::vector<double> bCoupled_, massEff_;
+
+            // Verlet half list (j > i) with each pair's tangential history
+            std::vector<label> nbrStart_, nbr_;
+            std::vector<contactLaw::vec3> history_;
+
+            // Candidate wall faces of each particle at the last rebuild
+            std::vector<const labelList*> wallCandidates_;
+
+            // Last sub-step each particle's wall records were touched
+            std::vector<label> wallTouched_;
+
+
+        // Statistics
+
+            label rebuilds_;
+            label steps_;
+
+
+    // Private Member Functions
+
+        //- Bin the wall faces (once)
+        void buildWallBins();
+
+        //- The translational cyclic patches (once); FatalError for others
+        void findCyclics();
+
+        //- Images of the particles within reach of a cyclic patch, and of
+        //  those images near another (corners)
+        void buildGhosts(const double reach);
+
+        //- Images follow their particles
+        void moveGhosts();
+
+        //- Linear index of the wall bin of a point (-1 outside)
+        label wallBin(const point& x) const;
+
+        //- Rebuild the neighbour list, carrying the histories over; from
+        //  the parcels' records when fromRecords
+        void buildNeighbours(const bool fromRecords);
+
+        //- Contact forces of one sub-step at time t, sub-step h
+        //  (sub-steps counted from 1; the last leaves the records to
+        //  writeRecords)
+        void contactForces
+        (
+            const scalar t,
+            const scalar h,
+            const label s,
+            const bool last
+        );
+
+        //- Write the pair histories to the parcels' records and refresh
+        //  all records as a pairCollision step does
+        void writeRecords();
+
+
+public:
+
+    //- Runtime type information
+    TypeName("greenSandFast");
+
+
+    // Constructors
+
+        //- Construct from dictionary
+        GreenSandFast(const dictionary& dict, CloudType& owner);
+
+        //- Construct copy (not implemented, as PairCollision)
+        GreenSandFast(const GreenSandFast<CloudType>& cm);
+
+        //- Construct and return a clone
+        virtual autoPtr<CollisionModel<CloudType>> clone() const
+        {
+            return autoPtr<CollisionModel<CloudType>>
+            (
+                new GreenSandFast<CloudType>(*this)
+            );
+        }
+
+
+    //- Destructor
+    virtual ~GreenSandFast() = default;
+
+
+    // Member Functions
+
+        //- Number of collision sub-steps in this fluid step
+        virtual label nSubCycles() const;
+
+        //- Not used: the engine moves the particles itself (advance)
+        virtual void collide();
+
+        //- Advance the cloud one fluid step: sub-steps on the arrays, one
+        //  tracking through the mesh
+        template<class TrackCloudType>
+        void advance
+        (
+            TrackCloudType& cloud,
+            typename parcelType::trackingData& td
+        );
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "GreenSandFast.C"
+#endif
+
+#endif
+
+// ************************************************************************* //
