@@ -5,6 +5,8 @@ On the normalImpact case:
 - a negative, an out-of-range and a missing coefficient, and a malformed
   value, each stop sandShotFoam with a FOAM FATAL (IO) ERROR whose text
   names the keyword and constant/sandCloudProperties;
+- the fast engine (greenSandFast) with a skin out of (0, 1] or a particle
+  wider than its maxInteractionDistance stops naming the entry;
 - an unsafe collision sub-step (above 0.2 Rayleigh times) stops the run
   with a message giving both numbers; restarted from a written time with
   that step, the run stops and the written time is intact and readable;
@@ -15,7 +17,6 @@ On the normalImpact case:
 
 import os
 import re
-import subprocess
 import verification as V
 
 CONST = 'constantProperties/'
@@ -35,11 +36,7 @@ def expect_error(label, edit, must_contain):
 
 
 def remove(entry):
-    def edit(case):
-        subprocess.run(['foamDictionary', '-entry', entry, '-remove',
-                        os.path.join(case, V.CLOUD)], check=True,
-                       stdout=subprocess.DEVNULL)
-    return edit
+    return lambda case: V.foam_dictionary(case, V.CLOUD, entry, '-remove')
 
 
 def setter(entry, value, dict_file=V.CLOUD):
@@ -64,11 +61,22 @@ def main():
                                               'abc'),
                  ['cohesionEnergy', where])
     expect_error('unknown rolling spin',
-                 lambda case: subprocess.run(
-                     ['foamDictionary', '-entry', V.WALL + 'rollingSpin',
-                      '-add', 'twisting', os.path.join(case, V.CLOUD)],
-                     check=True, stdout=subprocess.DEVNULL),
+                 lambda case: V.foam_dictionary(case, V.CLOUD,
+                                                V.WALL + 'rollingSpin',
+                                                '-add', 'twisting'),
                  ['rollingSpin', 'twisting', where, 'greenSandWallCoeffs'])
+
+    # The fast engine's own entries
+    def fast(case, entry, value):
+        V.set_entry(case, V.CLOUD, 'subModels/collisionModel',
+                    'greenSandFast')
+        V.set_entry(case, V.CLOUD, 'subModels/greenSandFastCoeffs/' + entry,
+                    value)
+    expect_error('fast engine with skin 0', lambda c: fast(c, 'skin', 0),
+                 ['skin', where, 'greenSandFastCoeffs'])
+    expect_error('fast engine, particle wider than maxInteractionDistance',
+                 lambda c: fast(c, 'maxInteractionDistance', 0.001),
+                 ['maxInteractionDistance', 'larger', where])
 
     # Walls given by formula (analyticWalls): their errors name the entry
     import normalImpact

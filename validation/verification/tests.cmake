@@ -7,13 +7,28 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
         badInput restart parallel terminalSpeed ventFlow packedBed
-        coupledShot ventBadInput fluidisedBed disamaticVents)
+        coupledShot ventBadInput fluidisedBed disamaticVents engines)
     add_test(NAME verification.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
     set_tests_properties(verification.${check} PROPERTIES
         LABELS verification TIMEOUT 2400)
 endforeach()
+
+# The checks with particle contacts once more on the fast collision engine
+# (greenSandFast selected in each cloud by verification.py): both engines
+# must pass the same references
+foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
+        badInput restart parallel coupledShot fluidisedBed)
+    add_test(NAME verification.greenSandFast.${check}
+        COMMAND ${Python3_EXECUTABLE}
+            ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
+    set_tests_properties(verification.greenSandFast.${check} PROPERTIES
+        LABELS "verification;greenSandFast" TIMEOUT 2400
+        ENVIRONMENT SANDSHOT_COLLISION_MODEL=greenSandFast)
+endforeach()
+set_tests_properties(verification.greenSandFast.parallel
+    verification.greenSandFast.coupledShot PROPERTIES PROCESSORS 2)
 
 # The long checks first, so that ctest -j2 runs them side by side
 set_tests_properties(verification.fluidisedBed PROPERTIES COST 300)

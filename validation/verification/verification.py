@@ -61,25 +61,25 @@ def select_collision_model(case):
     """Select the collision engine named by $SANDSHOT_COLLISION_MODEL
     (greenSandFast or pairCollision) in the case's cloud, so that one check
     runs on either engine; unset, or a case without collisions, is left as
-    it is."""
+    it is. A plain text edit: foamDictionary would write the file out
+    expanded (its #include, $ and #eval entries frozen)."""
+    import re
     model = os.environ.get('SANDSHOT_COLLISION_MODEL')
     cloud = os.path.join(case, 'constant', 'sandCloudProperties')
     if not (model and os.path.exists(cloud)):
         return
-    current = subprocess.run(['foamDictionary', '-entry',
-                              'subModels.collisionModel', '-value', cloud],
-                             stdout=subprocess.PIPE, text=True).stdout
-    if current.strip() in ('pairCollision', 'greenSandFast'):
-        set_entry(case, 'constant/sandCloudProperties',
-                  'subModels.collisionModel', model)
+    text = open(cloud).read()
+    new = re.sub(r'(\n\s*collisionModel\s+)(pairCollision|greenSandFast)'
+                 r'(\s*;)', r'\g<1>%s\g<3>' % model, text)
+    if new != text:
+        open(cloud, 'w').write(new)
 
 
-def set_entry(case, dict_file, entry, value):
-    """foamDictionary -entry ENTRY -set VALUE on a case file. An edit of
-    pairCollisionCoeffs is made on greenSandFastCoeffs as well: foamDictionary
-    writes greenSandFastCoeffs { $pairCollisionCoeffs; } out expanded, so
-    the copy no longer follows by itself."""
-    path = os.path.join(case, dict_file)
+def mirrored(path, entry):
+    """The entry, and its twin in greenSandFastCoeffs when it is one of
+    pairCollisionCoeffs: foamDictionary writes greenSandFastCoeffs
+    { $pairCollisionCoeffs; } out expanded, so the copy no longer follows
+    an edit by itself."""
     entries = [entry]
     for sep in '.', '/':
         prefix = sep.join(['subModels', 'pairCollisionCoeffs', ''])
@@ -87,9 +87,22 @@ def set_entry(case, dict_file, entry, value):
                 'greenSandFastCoeffs' in open(path).read():
             entries.append(sep.join(['subModels', 'greenSandFastCoeffs', ''])
                            + entry[len(prefix):])
-    for e in entries:
-        subprocess.run(['foamDictionary', '-entry', e, '-set', str(value),
-                        path], check=True, stdout=subprocess.DEVNULL)
+    return entries
+
+
+def foam_dictionary(case, dict_file, entry, *action):
+    """foamDictionary -entry ENTRY ACTION... on a case file (and on the
+    entry's greenSandFastCoeffs twin)."""
+    path = os.path.join(case, dict_file)
+    for e in mirrored(path, entry):
+        subprocess.run(['foamDictionary', '-entry', e] + [str(a) for a in
+                                                          action] + [path],
+                       check=True, stdout=subprocess.DEVNULL)
+
+
+def set_entry(case, dict_file, entry, value):
+    """foamDictionary -entry ENTRY -set VALUE on a case file."""
+    foam_dictionary(case, dict_file, entry, '-set', value)
 
 
 def run(case, expect_failure=False):

@@ -93,70 +93,143 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 template<class CloudType>
+void Foam::GreenSandFast<CloudType>::addWallFace
+(
+    const pointField& points,
+    const label facei,
+    const label patchi
+)
+{
+    const face f(identity(points.size()));
+    const vector normal(normalised(f.areaNormal(points)));
+    const point centre(f.centre(points));
+    const scalar size = boundBox(points, false).mag();
+
+    // Planar when every point lies on the plane of centre and normal to
+    // within 1e-9 of the face's size
+    bool planar = true;
+    for (const point& pt : points)
+    {
+        planar = planar && mag((pt - centre) & normal) < 1e-9*size;
+    }
+
+    wallPoints_.push_back(points);
+    wallLocalFace_.push_back(f);
+    wallNormal_.push_back(normal);
+    wallCentre_.push_back(centre);
+    wallU_.push_back(Zero);
+    wallPlanar_.push_back(planar);
+    wallFace_.push_back(facei);
+    wallPatch_.push_back(patchi);
+}
+
+
+template<class CloudType>
 void Foam::GreenSandFast<CloudType>::buildWallBins()
 {
     const polyMesh& mesh = this->owner().mesh();
 
     // A particle within its radius of a face, having moved at most half the
-    // skin since the last rebuild, was within reach of it then
+    // skin since the last rebuild, was within reach of it then; a particle
+    // may also have left its processor's mesh by a little within the fluid
+    // step (one more diameter)
     const scalar reach = 0.5*maxInteractionDistance_ + skin_;
+    const scalar margin = reach + maxInteractionDistance_;
     wallBinSize_ = maxInteractionDistance_ + skin_;
 
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (isA<wallPolyPatch>(patch))
+        {
+            forAll(patch, patchFacei)
+            {
+                const label facei = patch.start() + patchFacei;
+                addWallFace
+                (
+                    mesh.faces()[facei].points(mesh.points()),
+                    facei,
+                    patch.index()
+                );
+            }
+        }
+    }
+    const label nOwn = label(wallPoints_.size());
+
     const boundBox meshBox(mesh.points(), false);
-    wallBinOrigin_ = meshBox.min() - reach*vector::one;
-    const vector span(meshBox.span() + 2*reach*vector::one);
+
+    if (Pstream::parRun())
+    {
+        // Each processor's box; copies of the wall faces in reach of another
+        // processor's particles go to it, once
+        procBoxes_.setSize(Pstream::nProcs());
+        procBoxes_[Pstream::myProcNo()] = meshBox;
+        Pstream::gatherList(procBoxes_);
+        Pstream::scatterList(procBoxes_);
+
+        wallSent_.assign(Pstream::nProcs(), std::vector<label>());
+        wallReceived_.assign(Pstream::nProcs(), std::vector<label>());
+
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        for (label proc = 0; proc < Pstream::nProcs(); ++proc)
+        {
+            if (proc == Pstream::myProcNo()) continue;
+            boundBox box(procBoxes_[proc]);
+            box.min() -= margin*vector::one;
+            box.max() += margin*vector::one;
+            DynamicList<pointField> sent;
+            for (label w = 0; w < nOwn; ++w)
+            {
+                if (box.overlaps(boundBox(wallPoints_[w], false)))
+                {
+                    wallSent_[proc].push_back(w);
+                    sent.append(wallPoints_[w]);
+                }
+            }
+            UOPstream toProc(proc, buffers);
+            toProc << List<pointField>(sent);
+        }
+        buffers.finishedSends();
+        for (label proc = 0; proc < Pstream::nProcs(); ++proc)
+        {
+            if (proc == Pstream::myProcNo()) continue;
+            UIPstream fromProc(proc, buffers);
+            List<pointField> faces(fromProc);
+            for (const pointField& points : faces)
+            {
+                wallReceived_[proc].push_back(label(wallPoints_.size()));
+                addWallFace(points, -1, -1);
+            }
+        }
+    }
+
+    wallBinOrigin_ = meshBox.min() - margin*vector::one;
+    const vector span(meshBox.span() + 2*margin*vector::one);
     wallBinsX_ = max(label(std::ceil(span.x()/wallBinSize_)), 1);
     wallBinsY_ = max(label(std::ceil(span.y()/wallBinSize_)), 1);
     wallBinsZ_ = max(label(std::ceil(span.z()/wallBinSize_)), 1);
 
     std::unordered_map<label, DynamicList<label>> bins;
-    label nFaces = 0;
-    for (const polyPatch& patch : mesh.boundaryMesh())
+    const label nFaces = label(wallPoints_.size());
+    for (label w = 0; w < nFaces; ++w)
     {
-        if (!isA<wallPolyPatch>(patch))
+        const boundBox faceBox(wallPoints_[w], false);
+        const point lo(faceBox.min() - reach*vector::one - wallBinOrigin_);
+        const point hi(faceBox.max() + reach*vector::one - wallBinOrigin_);
+        const label i0 = max(label(lo.x()/wallBinSize_), 0);
+        const label j0 = max(label(lo.y()/wallBinSize_), 0);
+        const label k0 = max(label(lo.z()/wallBinSize_), 0);
+        const label i1 = min(label(hi.x()/wallBinSize_), wallBinsX_ - 1);
+        const label j1 = min(label(hi.y()/wallBinSize_), wallBinsY_ - 1);
+        const label k1 = min(label(hi.z()/wallBinSize_), wallBinsZ_ - 1);
+        for (label k = k0; k <= k1; ++k)
         {
-            continue;
-        }
-        forAll(patch, patchFacei)
-        {
-            const label facei = patch.start() + patchFacei;
-            const boundBox faceBox(mesh.points(), mesh.faces()[facei], false);
-            const point lo(faceBox.min() - reach*vector::one - wallBinOrigin_);
-            const point hi(faceBox.max() + reach*vector::one - wallBinOrigin_);
-            const label i0 = max(label(lo.x()/wallBinSize_), 0);
-            const label j0 = max(label(lo.y()/wallBinSize_), 0);
-            const label k0 = max(label(lo.z()/wallBinSize_), 0);
-            const label i1 = min(label(hi.x()/wallBinSize_), wallBinsX_ - 1);
-            const label j1 = min(label(hi.y()/wallBinSize_), wallBinsY_ - 1);
-            const label k1 = min(label(hi.z()/wallBinSize_), wallBinsZ_ - 1);
-            for (label k = k0; k <= k1; ++k)
+            for (label j = j0; j <= j1; ++j)
             {
-                for (label j = j0; j <= j1; ++j)
+                for (label i = i0; i <= i1; ++i)
                 {
-                    for (label i = i0; i <= i1; ++i)
-                    {
-                        bins[i + wallBinsX_*(j + wallBinsY_*k)].append(nFaces);
-                    }
+                    bins[i + wallBinsX_*(j + wallBinsY_*k)].append(w);
                 }
             }
-            // Planar when every point lies on the plane of centre and
-            // normal to within 1e-9 of the face's size
-            const face& f = mesh.faces()[facei];
-            const vector normal(normalised(mesh.faceAreas()[facei]));
-            const point& centre = mesh.faceCentres()[facei];
-            bool planar = true;
-            for (const label pointi : f)
-            {
-                planar = planar
-                 && mag((mesh.points()[pointi] - centre) & normal)
-                  < 1e-9*faceBox.mag();
-            }
-            wallFace_.push_back(facei);
-            wallPatch_.push_back(patch.index());
-            wallNormal_.push_back(normal);
-            wallCentre_.push_back(centre);
-            wallPlanar_.push_back(planar);
-            ++nFaces;
         }
     }
 
@@ -166,9 +239,189 @@ void Foam::GreenSandFast<CloudType>::buildWallBins()
     }
     wallBinsBuilt_ = true;
 
-    Info<< "    greenSandFast: " << nFaces << " wall faces in "
-        << wallBinFaces_.size() << " bins of " << wallBinSize_ << " m"
-        << endl;
+    Info<< "    greenSandFast: "
+        << returnReduce(nOwn, sumOp<label>()) << " wall faces"
+        << (Pstream::parRun() ? " (and the copies in reach)" : "")
+        << ", in bins of " << wallBinSize_ << " m" << endl;
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::refreshWallVelocities()
+{
+    const polyBoundaryMesh& patches = this->owner().mesh().boundaryMesh();
+    const volVectorField::Boundary& Uwall = this->owner().U().boundaryField();
+
+    const label nFaces = label(wallPoints_.size());
+    for (label w = 0; w < nFaces; ++w)
+    {
+        const label patchi = wallPatch_[w];
+        if (patchi >= 0)
+        {
+            wallU_[w] = Uwall[patchi][wallFace_[w] - patches[patchi].start()];
+        }
+    }
+
+    if (Pstream::parRun())
+    {
+        PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+        for (label proc = 0; proc < Pstream::nProcs(); ++proc)
+        {
+            if (proc == Pstream::myProcNo()) continue;
+            vectorField U(label(wallSent_[proc].size()));
+            forAll(U, q)
+            {
+                U[q] = wallU_[wallSent_[proc][q]];
+            }
+            UOPstream toProc(proc, buffers);
+            toProc << U;
+        }
+        buffers.finishedSends();
+        for (label proc = 0; proc < Pstream::nProcs(); ++proc)
+        {
+            if (proc == Pstream::myProcNo()) continue;
+            UIPstream fromProc(proc, buffers);
+            const vectorField U(fromProc);
+            forAll(U, q)
+            {
+                wallU_[wallReceived_[proc][q]] = U[q];
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::exchangeHalo(const double reach)
+{
+    using contactLaw::vec3;
+
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+
+    const label nProcs = Pstream::nProcs();
+    haloSent_.assign(nProcs, std::vector<label>());
+    haloStart_.assign(nProcs, 0);
+    haloSize_.assign(nProcs, 0);
+
+    // Within reach of a processor's box, with a diameter's margin for its
+    // particles that have left its mesh by a little within the fluid step
+    const scalar margin = reach + maxInteractionDistance_;
+
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        const point lo(procBoxes_[proc].min() - margin*vector::one);
+        const point hi(procBoxes_[proc].max() + margin*vector::one);
+        DynamicList<label> ids;
+        DynamicList<scalar> scalars;
+        DynamicList<vector> vectors;
+        for (label i = 0; i < nReal_; ++i)
+        {
+            const vec3& x = x_[i];
+            if
+            (
+                x.x < lo.x() || x.y < lo.y() || x.z < lo.z()
+             || x.x > hi.x() || x.y > hi.y() || x.z > hi.z()
+            )
+            {
+                continue;
+            }
+            haloSent_[proc].push_back(i);
+            ids.append(origProc_[i]);
+            ids.append(origId_[i]);
+            scalars.append(r_[i]);
+            scalars.append(m_[i]);
+            scalars.append(invI_[i]);
+            vectors.append(toFoam(x_[i]));
+            vectors.append(toFoam(U_[i]));
+            vectors.append(toFoam(L_[i]));
+        }
+        UOPstream toProc(proc, buffers);
+        toProc << labelList(ids) << scalarField(scalars)
+            << vectorField(vectors);
+    }
+    buffers.finishedSends();
+
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        UIPstream fromProc(proc, buffers);
+        const labelList ids(fromProc);
+        const scalarField scalars(fromProc);
+        const vectorField vectors(fromProc);
+        const label count = ids.size()/2;
+        const label start = label(x_.size());
+        haloStart_[proc] = start;
+        haloSize_[proc] = count;
+        const label n = start + count;
+        x_.resize(n); U_.resize(n); L_.resize(n); F_.resize(n); T_.resize(n);
+        r_.resize(n); m_.resize(n); invI_.resize(n);
+        realOf_.resize(n); shift_.resize(n); identity_.resize(n);
+        origProc_.resize(n); origId_.resize(n);
+        for (label q = 0; q < count; ++q)
+        {
+            const label g = start + q;
+            origProc_[g] = ids[2*q];
+            origId_[g] = ids[2*q + 1];
+            r_[g] = scalars[3*q];
+            m_[g] = scalars[3*q + 1];
+            invI_[g] = scalars[3*q + 2];
+            x_[g] = toContact(vectors[3*q]);
+            U_[g] = toContact(vectors[3*q + 1]);
+            L_[g] = toContact(vectors[3*q + 2]);
+            realOf_[g] = -1;
+            shift_[g] = vec3();
+            // Its parcel's identity: the same at every rebuild
+            identity_[g] =
+                (int64_t(1) << 62)
+              | (int64_t(origProc_[g]) << 40) | int64_t(origId_[g]);
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::updateHalo()
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+
+    const label nProcs = Pstream::nProcs();
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        const std::vector<label>& sent = haloSent_[proc];
+        vectorField vectors(3*label(sent.size()));
+        forAll(sent, q)
+        {
+            vectors[3*q] = toFoam(x_[sent[q]]);
+            vectors[3*q + 1] = toFoam(U_[sent[q]]);
+            vectors[3*q + 2] = toFoam(L_[sent[q]]);
+        }
+        UOPstream toProc(proc, buffers);
+        toProc << vectors;
+    }
+    buffers.finishedSends();
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        UIPstream fromProc(proc, buffers);
+        const vectorField vectors(fromProc);
+        const label start = haloStart_[proc];
+        for (label q = 0; q < haloSize_[proc]; ++q)
+        {
+            x_[start + q] = toContact(vectors[3*q]);
+            U_[start + q] = toContact(vectors[3*q + 1]);
+            L_[start + q] = toContact(vectors[3*q + 2]);
+        }
+    }
 }
 
 
@@ -240,6 +493,7 @@ void Foam::GreenSandFast<CloudType>::buildGhosts(const double reach)
         x_.resize(n); U_.resize(n); L_.resize(n); F_.resize(n); T_.resize(n);
         r_.resize(n); m_.resize(n); invI_.resize(n);
         realOf_.resize(n); shift_.resize(n); identity_.resize(n);
+        origProc_.resize(n); origId_.resize(n);
     };
     resize(nReal_);
     for (label i = 0; i < nReal_; ++i)
@@ -271,6 +525,8 @@ void Foam::GreenSandFast<CloudType>::buildGhosts(const double reach)
             shift_[g] = shift_[i] + shift;
             identity_[g] =
                 real + (((identity_[i] >> 32)*(nPeriodic + 1) + c + 1) << 32);
+            origProc_[g] = origProc_[real];
+            origId_[g] = origId_[real];
             r_[g] = r_[real];
             m_[g] = m_[real];
             invI_[g] = invI_[real];
@@ -309,8 +565,13 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours(const bool fromRecords)
 
     // The images of this build; the old list's entries are matched by
     // identity, as the images are numbered anew
+    if (Pstream::parRun())
+    {
+        reduce(rMax, maxOp<double>());
+    }
     const std::vector<int64_t> oldIdentity(identity_);
     buildGhosts(2*rMax + skin_);
+    exchangeHalo(2*rMax + skin_);
     const label n = label(x_.size());
 
     // Uniform grid of cells at least one cut-off wide over the particles
@@ -415,13 +676,13 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours(const bool fromRecords)
             {
                 for (label k = start[i]; k < start[i + 1]; ++k)
                 {
-                    const parcelType& pj = *parcels_[realOf_[nbr[k]]];
+                    const label j = nbr[k];
                     for (const auto& rec : records)
                     {
                         if
                         (
-                            rec.origIdOfOther() == pj.origId()
-                         && rec.origProcOfOther() == pj.origProc()
+                            rec.origIdOfOther() == origId_[j]
+                         && rec.origProcOfOther() == origProc_[j]
                         )
                         {
                             history[k] = toContact(rec.collisionData());
@@ -527,11 +788,6 @@ void Foam::GreenSandFast<CloudType>::contactForces
 
     // Particle-wall: mesh sites as PairCollision classifies them, and the
     // walls given by formula, all through greenSandWall
-    const polyMesh& mesh = this->owner().mesh();
-    const faceList& faces = mesh.faces();
-    const pointField& points = mesh.points();
-    const polyBoundaryMesh& patches = mesh.boundaryMesh();
-    const volVectorField::Boundary& Uwall = this->owner().U().boundaryField();
     const bool analytic = wall_.analyticWallSets().size() > 0;
 
     // As OpenFOAM's PairCollision
@@ -582,8 +838,8 @@ void Foam::GreenSandFast<CloudType>::contactForces
                 continue;
             }
 
-            const label facei = wallFace_[w];
-            const face& f = faces[facei];
+            const face& f = wallLocalFace_[w];
+            const pointField& points = wallPoints_[w];
 
             // A planar face: the projection, when inside every edge, is
             // the nearest point; else (an edge or corner) OpenFOAM's
@@ -611,9 +867,7 @@ void Foam::GreenSandFast<CloudType>::contactForces
             const point& nearPt = nearest.rawPoint();
             const vector toWall(normalised(nearPt - pos));
             const scalar alignment = normal & toWall;
-            const label patchi = wallPatch_[w];
-            const vector& Uw =
-                Uwall[patchi][facei - patches[patchi].start()];
+            const vector& Uw = wallU_[w];
 
             if (alignment > cosPhiMinFlatWall)
             {
@@ -709,17 +963,17 @@ void Foam::GreenSandFast<CloudType>::writeRecords()
                 continue;
             }
             const label j = nbr_[k];
-            parcelType& pj = *parcels_[realOf_[j]];
             pi.collisionRecords().matchPairRecord
             (
-                pj.origProc(),
-                pj.origId()
+                origProc_[j],
+                origId_[j]
             ).collisionData() = toFoam(h);
             if (j >= n)
             {
                 // With an image: its particle keeps its own pair's record
                 continue;
             }
+            parcelType& pj = *parcels_[j];
             pj.collisionRecords().matchPairRecord
             (
                 pi.origProc(),
@@ -766,14 +1020,6 @@ void Foam::GreenSandFast<CloudType>::advance
 {
     using contactLaw::vec3;
 
-    if (Pstream::parRun())
-    {
-        FatalIOErrorInFunction(this->coeffDict())
-            << typeName << " runs serially so far; select pairCollision"
-            << " as collisionModel in " << this->dict().name()
-            << " for a parallel run" << nl << exit(FatalIOError);
-    }
-
     const Time& time = this->owner().db().time();
     const polyMesh& mesh = this->owner().mesh();
     const scalar deltaT = time.deltaTValue();
@@ -784,7 +1030,16 @@ void Foam::GreenSandFast<CloudType>::advance
     {
         buildWallBins();
         findCyclics();
+        if (Pstream::parRun() && returnReduce(cyclicPoint_.size(), sumOp<label>()))
+        {
+            FatalIOErrorInFunction(this->coeffDict())
+                << typeName << " does not take cyclic patches in a parallel"
+                << " run; select pairCollision as collisionModel in "
+                << this->dict().name() << " or run serially" << nl
+                << exit(FatalIOError);
+        }
     }
+    refreshWallVelocities();
 
     // Gather
     parcels_.clear();
@@ -798,6 +1053,7 @@ void Foam::GreenSandFast<CloudType>::advance
     F_.resize(n); T_.resize(n);
     r_.resize(n); m_.resize(n); invI_.resize(n);
     identity_.assign(n, -1);
+    origProc_.resize(n); origId_.resize(n);
     aCoupled_.resize(n); aNonCoupled_.resize(n); dUTrans_.resize(n);
     bCoupled_.resize(n); massEff_.resize(n);
     wallCandidates_.resize(n);
@@ -816,6 +1072,8 @@ void Foam::GreenSandFast<CloudType>::advance
         r_[i] = 0.5*p.d();
         m_[i] = p.mass();
         invI_[i] = 1/p.momentOfInertia();
+        origProc_[i] = p.origProc();
+        origId_[i] = p.origId();
 
         if (p.d() > maxInteractionDistance_*(1 + 1e-9))
         {
@@ -873,6 +1131,11 @@ void Foam::GreenSandFast<CloudType>::advance
             maxMoveSqr = std::max(maxMoveSqr, dot(moved, moved));
         }
 
+        if (Pstream::parRun())
+        {
+            // One list for all: the lent images change at a rebuild
+            reduce(maxMoveSqr, maxOp<double>());
+        }
         if (maxMoveSqr > halfSkinSqr)
         {
             buildNeighbours(false);
@@ -880,6 +1143,7 @@ void Foam::GreenSandFast<CloudType>::advance
         else
         {
             moveGhosts();
+            updateHalo();
         }
 
         contactForces(time.value(), h, s, s == nSub);
@@ -943,28 +1207,94 @@ void Foam::GreenSandFast<CloudType>::advance
         cloud.forces().transfer(saved);
     }
 
+    // Its own velocity back to each parcel; one that has changed processor
+    // finds it in what the others could not give back
+    std::unordered_map<uint64_t, bool> given;
+    DynamicList<label> arrived;
+    label parceli = 0;
     for (parcelType& p : cloud)
     {
-        const auto iter =
-            velocity.find
-            (
-                (uint64_t(uint32_t(p.origProc())) << 32)
-              | uint32_t(p.origId())
-            );
+        const uint64_t key =
+            (uint64_t(uint32_t(p.origProc())) << 32) | uint32_t(p.origId());
+        const auto iter = velocity.find(key);
         if (iter != velocity.end())
         {
             p.U() = iter->second;
+            given[key] = true;
         }
-        if (mesh.nSolutionD() < 3)
+        else
+        {
+            arrived.append(parceli);
+        }
+        ++parceli;
+    }
+    if (Pstream::parRun())
+    {
+        List<labelList> keys(Pstream::nProcs());
+        List<vectorField> velocities(Pstream::nProcs());
+        DynamicList<label> ownKeys;
+        DynamicList<vector> ownU;
+        for (const auto& kv : velocity)
+        {
+            if (!given.count(kv.first))
+            {
+                ownKeys.append(label(kv.first >> 32));
+                ownKeys.append(label(kv.first & 0xffffffff));
+                ownU.append(kv.second);
+            }
+        }
+        keys[Pstream::myProcNo()] = ownKeys;
+        velocities[Pstream::myProcNo()] = ownU;
+        Pstream::gatherList(keys);
+        Pstream::scatterList(keys);
+        Pstream::gatherList(velocities);
+        Pstream::scatterList(velocities);
+
+        std::unordered_map<uint64_t, vector> left;
+        forAll(keys, proc)
+        {
+            for (label q = 0; q < velocities[proc].size(); ++q)
+            {
+                left[(uint64_t(uint32_t(keys[proc][2*q])) << 32)
+                    | uint32_t(keys[proc][2*q + 1])] = velocities[proc][q];
+            }
+        }
+        label parcelj = 0;
+        label next = 0;
+        for (parcelType& p : cloud)
+        {
+            if (next < arrived.size() && arrived[next] == parcelj)
+            {
+                ++next;
+                const auto iter =
+                    left.find
+                    (
+                        (uint64_t(uint32_t(p.origProc())) << 32)
+                      | uint32_t(p.origId())
+                    );
+                if (iter != left.end())
+                {
+                    p.U() = iter->second;
+                }
+            }
+            ++parcelj;
+        }
+    }
+
+    if (mesh.nSolutionD() < 3)
+    {
+        for (parcelType& p : cloud)
         {
             meshTools::constrainDirection(mesh, mesh.solutionD(), p.U());
         }
     }
 
     ++steps_;
-    Info<< "    greenSandFast: " << nSub << " sub-steps, " << n
-        << " particles, " << nbr_.size() << " listed pairs, "
-        << rebuilds_ - rebuilds0 << " list rebuilds" << endl;
+    Info<< "    greenSandFast: " << nSub << " sub-steps, "
+        << returnReduce(n, sumOp<label>()) << " particles, "
+        << returnReduce(label(nbr_.size()), sumOp<label>())
+        << " listed pairs, " << rebuilds_ - rebuilds0 << " list rebuilds"
+        << endl;
 }
 
 

@@ -39,8 +39,13 @@ Description
     parcel's cell at the start of the fluid step.
 
     Translational cyclic patches are periodic images of the particles near
-    them (ghosts that lend their state to contacts). Serial only so far: in
-    a parallel run it stops with a clear error (use pairCollision there).
+    them (ghosts that lend their state to contacts). In a parallel run
+    (decomposePar, mpirun) the particles within reach of another
+    processor's mesh are lent to it as images through Pstream at each
+    rebuild and their state at each sub-step, and the wall faces within
+    reach are copied once; each processor evaluates the pairs of its own
+    particles. Cyclic patches in a parallel run are not supported (a clear
+    error).
 
 Usage
     In the cloud's subModels, the same coefficients as pairCollision:
@@ -111,12 +116,28 @@ private:
             label wallBinsX_, wallBinsY_, wallBinsZ_;
             std::unordered_map<label, labelList> wallBinFaces_;
 
-            //- Per binned face (the bins hold indices into these): its mesh
-            //  label, patch, unit normal, centre, and whether it is planar
-            //  (then a projection inside its edges is its nearest point)
-            std::vector<label> wallFace_, wallPatch_;
-            std::vector<vector> wallNormal_, wallCentre_;
+            //- Per binned face (the bins hold indices into these): its
+            //  points (and the face over them), unit normal, centre,
+            //  whether it is planar (then a projection inside its edges is
+            //  its nearest point) and its velocity this fluid step. The
+            //  processor's own faces come first, with their mesh face and
+            //  patch; then the copies of other processors' faces in reach
+            std::vector<pointField> wallPoints_;
+            std::vector<face> wallLocalFace_;
+            std::vector<vector> wallNormal_, wallCentre_, wallU_;
             std::vector<bool> wallPlanar_;
+            std::vector<label> wallFace_, wallPatch_;
+
+
+        // Parallel runs: each processor's mesh box, the own wall faces
+        // another processor holds copies of (and where the copies of its
+        // faces are here), and the particles lent to each processor as
+        // images (and where its images sit here)
+
+            List<boundBox> procBoxes_;
+            std::vector<std::vector<label>> wallSent_, wallReceived_;
+            std::vector<std::vector<label>> haloSent_;
+            std::vector<label> haloStart_, haloSize_;
             bool wallBinsBuilt_;
             const labelList emptyFaces_;
 
@@ -136,6 +157,7 @@ private:
             std::vector<label> realOf_;
             std::vector<contactLaw::vec3> shift_;
             std::vector<int64_t> identity_;
+            std::vector<label> origProc_, origId_;
             std::vector<contactLaw::vec3> x_, x0_, U_, L_, F_, T_, xBuild_;
             std::vector<double> r_, m_, invI_;
 
@@ -165,8 +187,27 @@ private:
         //- Bin the wall faces (once)
         void buildWallBins();
 
+        //- Add one wall face to the binned list
+        void addWallFace
+        (
+            const pointField& points,
+            const label facei,
+            const label patchi
+        );
+
+        //- The wall faces' velocities this fluid step (the carrier U on
+        //  the patch; copies from their processors)
+        void refreshWallVelocities();
+
         //- The translational cyclic patches (once); FatalError for others
         void findCyclics();
+
+        //- Parallel: lend the particles within reach of each processor's
+        //  box to it, and take its lent ones as images
+        void exchangeHalo(const double reach);
+
+        //- Parallel: the lent particles' state after a sub-step's drift
+        void updateHalo();
 
         //- Images of the particles within reach of a cyclic patch, and of
         //  those images near another (corners)
