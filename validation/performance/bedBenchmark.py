@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
-"""DEM throughput benchmark: the same dense bed in sandShotFoam (green-sand
-law), in OpenFOAM's stock pairSpringSliderDashpot (through sandShotFoam:
-same cloud, same solver, only the pair and wall models differ) and in
-LIGGGHTS (Debian package, the closest equivalent law), serial and on MPI
-ranks, alternating the codes run after run.
+"""DEM throughput benchmark: the same dense bed in sandShotFoam on its two
+collision engines (greenSandFast, the arrays engine; pairCollision with
+greenSandPair/greenSandWall), in OpenFOAM's stock pairSpringSliderDashpot
+(through sandShotFoam: same cloud, same solver, only the pair and wall
+models differ) and in LIGGGHTS (Debian package, the closest equivalent
+law), serially and on MPI ranks, alternating the codes run after run.
 
 The bed: N spheres of 2 mm (2500 kg/m^3, E 5 MPa, nu 0.3) on a simple cubic
 lattice of 0.9999 d spacing in a box with walls, under gravity: a dense bed
@@ -21,8 +22,10 @@ Laws (where they differ):
   same E, nu, e, mu;
 - OpenFOAM stock: pairSpringSliderDashpot (Hertz-like spring, slider,
   dashpot; no rolling resistance, no cohesion), wallSpringSliderDashpot.
-Time step 2.4e-5 s (0.2 Rayleigh times) for all; one collision sub-step a
-time step in OpenFOAM.
+DEM step 2.4e-5 s (0.2 Rayleigh times) for all; in OpenFOAM a fluid step
+holds --subSteps DEM sub-steps (default 20, as in a CFD-DEM run: the fast
+engine tracks the particles through the mesh once a fluid step), and the
+rates count DEM sub-steps (each engine's own count, from its log).
 
 Reported per code, size and rank count (median of the repeats):
 particle-timesteps per second (from the solver's own timer, start-up and
@@ -31,7 +34,8 @@ process), mean coordination number and kinetic energy at the end (the
 same physics check: a fast wrong answer shows), and the ratio to LIGGGHTS.
 
 Usage: bedBenchmark.py [--sizes 10000,40000,100000] [--ranks 1,2]
-                       [--repeats 3] [--steps 200] [--codes ...]
+                       [--repeats 3] [--steps 200] [--subSteps 20]
+                       [--codes fast,green,stock,liggghts]
 Writes validation/build/performance/results-<date>.md and prints the table
 (copy it into validation/performance/README.md).
 """

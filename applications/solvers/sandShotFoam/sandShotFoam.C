@@ -35,6 +35,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "cpuTime.H"
 #include "airPhase.H"
 #include "sandShotCloud.H"
 #include "writeParticleSpin.H"
@@ -69,11 +70,19 @@ int main(int argc, char *argv[])
 
     Info<< "\nStarting time loop\n" << endl;
 
+    // Where the time goes: the cloud (injection, collisions, tracking) and
+    // the air (alpha_c, the flow solve, the coupling sources' use)
+    scalar sandSeconds = 0;
+    scalar airSeconds = 0;
+    cpuTime stepTimer;
+
     while (runTime.loop())
     {
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        stepTimer.cpuTimeIncrement();
         sandCloud.evolve();
+        sandSeconds += stepTimer.cpuTimeIncrement();
 
         // Sand stopped at a vent (inactive) stays at rest: contacts and drag
         // must not build up a velocity it never moves with
@@ -87,6 +96,7 @@ int main(int argc, char *argv[])
 
         air.correctAlphac(sandCloud);
         air.solve(sandCloud, g);
+        airSeconds += stepTimer.cpuTimeIncrement();
 
         runTime.write();
 
@@ -99,6 +109,9 @@ int main(int argc, char *argv[])
 
         runTime.printExecutionTime(Info);
     }
+
+    Info<< "timeSplit: sand " << sandSeconds << " s, air " << airSeconds
+        << " s (CPU, this process)" << nl << endl;
 
     Info<< "End\n" << endl;
 

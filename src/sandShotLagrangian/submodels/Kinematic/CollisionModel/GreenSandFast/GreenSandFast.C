@@ -744,12 +744,20 @@ void Foam::GreenSandFast<CloudType>::contactForces
     std::fill(F_.begin(), F_.end(), vec3());
     std::fill(T_.begin(), T_.end(), vec3());
 
+    // The spins of this sub-step, once for every pair
+    const label nAll = label(x_.size());
+    W_.resize(nAll);
+    for (label i = 0; i < nAll; ++i)
+    {
+        W_[i] = invI_[i]*L_[i];
+    }
+
     auto bodyOf = [&](const label i)
     {
         contactLaw::body b;
         b.position = x_[i];
         b.velocity = U_[i];
-        b.omega = invI_[i]*L_[i];
+        b.omega = W_[i];
         b.radius = r_[i];
         b.mass = m_[i];
         return b;
@@ -758,12 +766,20 @@ void Foam::GreenSandFast<CloudType>::contactForces
     // Particle-particle: the pairs of the list, each history in place
     for (label i = 0; i < n; ++i)
     {
+        const label k0 = nbrStart_[i];
         const label k1 = nbrStart_[i + 1];
-        for (label k = nbrStart_[i]; k < k1; ++k)
+        if (k0 == k1)
+        {
+            continue;
+        }
+        const contactLaw::body bi = bodyOf(i);
+        vec3 Fi = F_[i];
+        vec3 Ti = T_[i];
+        for (label k = k0; k < k1; ++k)
         {
             const label j = nbr_[k];
-            const vec3 d = x_[i] - x_[j];
-            const double touch = r_[i] + r_[j];
+            const vec3 d = bi.position - x_[j];
+            const double touch = bi.radius + r_[j];
             if (dot(d, d) >= touch*touch)
             {
                 history_[k] = vec3();
@@ -771,12 +787,12 @@ void Foam::GreenSandFast<CloudType>::contactForces
             }
 
             const contactLaw::contactGeometry g =
-                contactLaw::pairGeometry(bodyOf(i), bodyOf(j));
+                contactLaw::pairGeometry(bi, bodyOf(j));
             const contactLaw::contactForces f =
                 contactLaw::greenSandContact(g, params, history_[k], h);
 
-            F_[i] = F_[i] + f.forceOnI;
-            T_[i] = T_[i] + f.torqueOnI;
+            Fi = Fi + f.forceOnI;
+            Ti = Ti + f.torqueOnI;
             if (j < n)
             {
                 // An image's own particle gets its share from its own pair
@@ -784,6 +800,8 @@ void Foam::GreenSandFast<CloudType>::contactForces
                 T_[j] = T_[j] + f.torqueOnJ;
             }
         }
+        F_[i] = Fi;
+        T_[i] = Ti;
     }
 
     // Particle-wall: mesh sites as PairCollision classifies them, and the

@@ -158,7 +158,7 @@ private:
             std::vector<contactLaw::vec3> shift_;
             std::vector<int64_t> identity_;
             std::vector<label> origProc_, origId_;
-            std::vector<contactLaw::vec3> x_, x0_, U_, L_, F_, T_, xBuild_;
+            std::vector<contactLaw::vec3> x_, x0_, U_, L_, W_, F_, T_, xBuild_;
             std::vector<double> r_, m_, invI_;
 
             // Air's force, frozen over the fluid step
