@@ -544,7 +544,12 @@ void Foam::GreenSandFast<CloudType>::moveGhosts()
     const label n = label(x_.size());
     for (label g = nReal_; g < n; ++g)
     {
+        // Periodic images only: another processor's (-1) come by updateHalo
         const label real = realOf_[g];
+        if (real < 0)
+        {
+            continue;
+        }
         x_[g] = x_[real] + shift_[g];
         U_[g] = U_[real];
         L_[g] = L_[real];
