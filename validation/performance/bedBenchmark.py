@@ -34,7 +34,8 @@ process), mean coordination number and kinetic energy at the end (the
 same physics check: a fast wrong answer shows), and the ratio to LIGGGHTS.
 
 Usage: bedBenchmark.py [--sizes 10000,40000,100000] [--ranks 1,2]
-                       [--repeats 3] [--steps 200] [--subSteps 20]
+                       [--repeats 3] [--slowRepeats N] [--steps 200]
+                       [--subSteps 20]
                        [--codes fast,green,stock,liggghts]
 Writes validation/build/performance/results-<date>.md and prints the table
 (copy it into validation/performance/README.md).
@@ -357,6 +358,10 @@ def main():
     ap.add_argument('--ranks', default='1,2')
     ap.add_argument('--repeats', type=int, default=3)
     ap.add_argument('--steps', type=int, default=200)
+    ap.add_argument('--slowRepeats', type=int, default=None,
+                    help='repeats of the tracking-every-sub-step codes '
+                         '(green, stock), if fewer: they take minutes a run '
+                         'at 1e5')
     ap.add_argument('--subSteps', type=int, default=20,
                     help='DEM steps a fluid step (OpenFOAM codes)')
     ap.add_argument('--codes', default='fast,green,stock,liggghts')
@@ -372,6 +377,9 @@ def main():
         for np_ in ranks:
             for rep in range(args.repeats):
                 for code in codes:       # alternate the codes run by run
+                    if code in ('green', 'stock') and args.slowRepeats \
+                            is not None and rep >= args.slowRepeats:
+                        continue
                     path = os.path.join(BUILD, '%s-%d-np%d' % (code, n, np_))
                     if os.path.exists(path):
                         shutil.rmtree(path)
