@@ -15,18 +15,13 @@ per sub-step, so the trajectories part by round-off once the grains touch:
 measured 2026-12-15, 0.07 % (linear) and 1.8 % (rotational).
 """
 
-import re
 import verification as V
 from settlingBed import log_series
 
 
 def engine_case(model):
     case = V.clone('settlingBed', 'engines-' + model)
-    cloud = case + '/' + V.CLOUD
-    text = open(cloud).read()
-    new = re.sub(r'(\n\s*collisionModel\s+)\w+(\s*;)',
-                 r'\g<1>%s\g<2>' % model, text, count=1)
-    open(cloud, 'w').write(new)
+    V.select_collision_model(case, model)
     V.set_entry(case, 'system/controlDict', 'endTime', 0.04)
     V.set_entry(case, 'system/controlDict', 'writeInterval', 500)
     return case

@@ -9,6 +9,7 @@ exits non-zero if any comparison fails. Python standard library only.
 
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -57,14 +58,14 @@ def clone(case, name=None, cases=CASES, build=BUILD):
     return dst
 
 
-def select_collision_model(case):
-    """Select the collision engine named by $SANDSHOT_COLLISION_MODEL
-    (greenSandFast or pairCollision) in the case's cloud, so that one check
-    runs on either engine; unset, or a case without collisions, is left as
-    it is. A plain text edit: foamDictionary would write the file out
-    expanded (its #include, $ and #eval entries frozen)."""
-    import re
-    model = os.environ.get('SANDSHOT_COLLISION_MODEL')
+def select_collision_model(case, model=None):
+    """Select the collision engine MODEL (greenSandFast or pairCollision;
+    by default the one named by $SANDSHOT_COLLISION_MODEL) in the case's
+    cloud, so that one check runs on either engine; none named, or a case
+    without collisions, is left as it is. A plain text edit: foamDictionary
+    would write the file out expanded (its #include, $ and #eval entries
+    frozen)."""
+    model = model or os.environ.get('SANDSHOT_COLLISION_MODEL')
     cloud = os.path.join(case, 'constant', 'sandCloudProperties')
     if not (model and os.path.exists(cloud)):
         return

@@ -8,7 +8,7 @@
 #include "wallPolyPatch.H"
 #include "cyclicPolyPatch.H"
 #include "subCycleTime.H"
-#include "SortableList.H"
+#include "ListOps.H"
 
 #include <algorithm>
 #include <cmath>
@@ -358,10 +358,7 @@ void Foam::GreenSandFast<CloudType>::exchangeHalo(const double reach)
         haloStart_[proc] = start;
         haloSize_[proc] = count;
         const label n = start + count;
-        x_.resize(n); U_.resize(n); L_.resize(n); F_.resize(n); T_.resize(n);
-        r_.resize(n); m_.resize(n); invI_.resize(n);
-        realOf_.resize(n); shift_.resize(n); identity_.resize(n);
-        origProc_.resize(n); origId_.resize(n);
+        resizeEntries(n);
         for (label q = 0; q < count; ++q)
         {
             const label g = start + q;
@@ -483,19 +480,22 @@ void Foam::GreenSandFast<CloudType>::findCyclics()
 
 
 template<class CloudType>
+void Foam::GreenSandFast<CloudType>::resizeEntries(const label n)
+{
+    x_.resize(n); U_.resize(n); L_.resize(n); F_.resize(n); T_.resize(n);
+    r_.resize(n); m_.resize(n); invI_.resize(n);
+    realOf_.resize(n); shift_.resize(n); identity_.resize(n);
+    origProc_.resize(n); origId_.resize(n);
+}
+
+
+template<class CloudType>
 void Foam::GreenSandFast<CloudType>::buildGhosts(const double reach)
 {
     using contactLaw::vec3;
 
     const label nPeriodic = label(cyclicPoint_.size());
-    auto resize = [&](const label n)
-    {
-        x_.resize(n); U_.resize(n); L_.resize(n); F_.resize(n); T_.resize(n);
-        r_.resize(n); m_.resize(n); invI_.resize(n);
-        realOf_.resize(n); shift_.resize(n); identity_.resize(n);
-        origProc_.resize(n); origId_.resize(n);
-    };
-    resize(nReal_);
+    resizeEntries(nReal_);
     for (label i = 0; i < nReal_; ++i)
     {
         realOf_[i] = i;
@@ -519,7 +519,7 @@ void Foam::GreenSandFast<CloudType>::buildGhosts(const double reach)
                 continue;
             }
             const label g = label(x_.size());
-            resize(g + 1);
+            resizeEntries(g + 1);
             const label real = realOf_[i];
             realOf_[g] = real;
             shift_[g] = shift_[i] + shift;

@@ -209,6 +209,9 @@ private:
         //- Parallel: the lent particles' state after a sub-step's drift
         void updateHalo();
 
+        //- The per-entry arrays (particles and their images) sized n
+        void resizeEntries(const label n);
+
         //- Images of the particles within reach of a cyclic patch, and of
         //  those images near another (corners)
         void buildGhosts(const double reach);

@@ -28,7 +28,9 @@ Foam::GreenSandWall<CloudType>::GreenSandWall
     ),
     sharpParams_(params_),
     analyticWallsFound_(false),
-    analyticWalls_()
+    analyticWalls_(),
+    flatVelocities_(),
+    sharpVelocities_()
 {
     sharpParams_.cohesionEnergy = 0;
 
@@ -273,12 +275,18 @@ void Foam::GreenSandWall<CloudType>::evaluateWall
     const List<WallSiteData<vector>>& sharpSiteData
 ) const
 {
-    auto wallVelocities = [](const List<WallSiteData<vector>>& data)
+    // The sites' wall velocities, in buffers kept between calls (this runs
+    // for every particle at every sub-step)
+    auto wallVelocities = []
+    (
+        const List<WallSiteData<vector>>& data,
+        DynamicList<vector>& U
+    ) -> const UList<vector>&
     {
-        vectorField U(data.size());
-        forAll(data, i)
+        U.clear();
+        for (const WallSiteData<vector>& site : data)
         {
-            U[i] = data[i].wallData();
+            U.append(site.wallData());
         }
         return U;
     };
@@ -291,9 +299,9 @@ void Foam::GreenSandWall<CloudType>::evaluateWall
         p,
         contactBody(p),
         flatSitePoints,
-        wallVelocities(flatSiteData),
+        wallVelocities(flatSiteData, flatVelocities_),
         sharpSitePoints,
-        wallVelocities(sharpSiteData),
+        wallVelocities(sharpSiteData, sharpVelocities_),
         time.value(),
         time.deltaTValue(),
         force,

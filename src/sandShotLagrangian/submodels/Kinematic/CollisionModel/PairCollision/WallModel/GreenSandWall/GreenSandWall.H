@@ -79,6 +79,10 @@ class GreenSandWall
         mutable bool analyticWallsFound_;
         mutable List<analyticWallsType*> analyticWalls_;
 
+        //- Buffers of evaluateWall: the wall velocities of the sites
+        mutable DynamicList<vector> flatVelocities_;
+        mutable DynamicList<vector> sharpVelocities_;
+
 
     // Private Member Functions
 
