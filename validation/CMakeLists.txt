@@ -49,6 +49,17 @@ target_link_libraries(greenSandContactTest PRIVATE ${gtestMain})
 gtest_discover_tests(greenSandContactTest TEST_PREFIX "unit."
     PROPERTIES LABELS unit)
 
+# The discrepancy workflow's numerics (src/discrepancyFit, Eigen)
+find_package(Eigen3 REQUIRED NO_MODULE)
+add_executable(discrepancyFitTest unit/discrepancyFitTest.C)
+set_source_files_properties(unit/discrepancyFitTest.C PROPERTIES LANGUAGE CXX)
+target_include_directories(discrepancyFitTest PRIVATE
+    "${CMAKE_CURRENT_SOURCE_DIR}/../src/discrepancyFit/leastSquares")
+target_compile_options(discrepancyFitTest PRIVATE -Wall -Wextra)
+target_link_libraries(discrepancyFitTest PRIVATE Eigen3::Eigen ${gtestMain})
+gtest_discover_tests(discrepancyFitTest TEST_PREFIX "unit."
+    PROPERTIES LABELS unit)
+
 
 # Verification cases
 # ~~~~~~~~~~~~~~~~~~
@@ -56,3 +67,4 @@ gtest_discover_tests(greenSandContactTest TEST_PREFIX "unit."
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/verification/tests.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/calibration/tests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/discrepancy/tests.cmake OPTIONAL)

@@ -1,0 +1,274 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+-------------------------------------------------------------------------------
+Namespace
+    discrepancyFit
+
+Description
+    The numerics of the discrepancy workflow (sandDiscrepancy), pure and
+    header-only (Eigen, nothing of OpenFOAM) so that the unit tests check
+    them apart from the cases:
+
+    - chi-square statistics: the survival function Q(dof/2, chi2/2) and its
+      quantile, for "do the data agree with the model within uncertainty";
+    - one bounded Levenberg-Marquardt step on normalised residuals
+      r = (simulated - measured)/uncertainty in parameters scaled to [0, 1];
+    - Broyden's rank-one update of the Jacobian after a step, so that each
+      iteration costs one rerun instead of one per parameter;
+    - how much of a residual a candidate effect's signature explains: the
+      linearised joint least-squares fit of the present parameters (within
+      their ranges) and the effect's amplitude t >= 0 (an effect switched
+      on is not switched "negative");
+    - the covariance of fitted parameters, (J^T J)^-1.
+
+    The residuals of a DEM model are noisy (each run is another realisation
+    of the packing), so the finite-difference steps are large (a fifth of a
+    range by default) and every step is accepted only on a rerun.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef discrepancyFit_leastSquares_H
+#define discrepancyFit_leastSquares_H
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace discrepancyFit
+{
+
+using Vector = Eigen::VectorXd;
+using Matrix = Eigen::MatrixXd;
+
+
+// * * * * * * * * * * * * * *  Chi-square  * * * * * * * * * * * * * * * * //
+
+//- Regularised upper incomplete gamma function Q(a, x) (series for x < a+1,
+//  continued fraction otherwise; Numerical Recipes' split, 1e-14 relative)
+inline double gammaQ(const double a, const double x)
+{
+    if (x <= 0) return 1;
+    const double lnPre = -x + a*std::log(x) - std::lgamma(a);
+    if (x < a + 1)
+    {
+        double term = 1/a, sum = term;
+        for (int n = 1; n < 1000; ++n)
+        {
+            term *= x/(a + n);
+            sum += term;
+            if (std::abs(term) < 1e-15*std::abs(sum)) break;
+        }
+        return 1 - sum*std::exp(lnPre);
+    }
+    // Lentz's continued fraction
+    const double tiny = 1e-300;
+    double b = x + 1 - a, c = 1/tiny, d = 1/b, h = d;
+    for (int i = 1; i < 1000; ++i)
+    {
+        const double an = -i*(i - a);
+        b += 2;
+        d = an*d + b; if (std::abs(d) < tiny) d = tiny;
+        c = b + an/c; if (std::abs(c) < tiny) c = tiny;
+        d = 1/d;
+        const double del = d*c;
+        h *= del;
+        if (std::abs(del - 1) < 1e-15) break;
+    }
+    return std::exp(lnPre)*h;
+}
+
+//- Probability that chi-square with dof degrees of freedom exceeds chi2
+inline double chiSquareSurvival(const double chi2, const int dof)
+{
+    return gammaQ(0.5*std::max(dof, 1), 0.5*std::max(chi2, 0.0));
+}
+
+//- The chi-square value exceeded with probability alpha (bisection)
+inline double chiSquareQuantile(const double alpha, const int dof)
+{
+    double lo = 0, hi = std::max(10.0, 10.0*dof);
+    while (chiSquareSurvival(hi, dof) > alpha) hi *= 2;
+    for (int i = 0; i < 200; ++i)
+    {
+        const double mid = 0.5*(lo + hi);
+        (chiSquareSurvival(mid, dof) > alpha ? lo : hi) = mid;
+    }
+    return 0.5*(lo + hi);
+}
+
+
+// * * * * * * * * * * * * * Least squares  * * * * * * * * * * * * * * * * //
+
+//- Least squares min |r + A d| with each d_j in [lower_j, upper_j] (an
+//  active set: a component that would leave its interval is held at the
+//  bound it crossed and the others refitted; +-infinity: unbounded).
+//  damping: Marquardt's lambda, added as lambda*diag(A^T A).
+inline Vector boxedLinearFit
+(
+    const Vector& r,
+    const Matrix& A,
+    const Vector& lower,
+    const Vector& upper,
+    const double damping = 0
+)
+{
+    const int m = int(A.cols());
+    Eigen::VectorXi held = Eigen::VectorXi::Zero(m);
+    Vector d = Vector::Zero(m);
+    for (int pass = 0; pass <= m; ++pass)
+    {
+        // the held components' part of the residual
+        Vector rh = r;
+        for (int j = 0; j < m; ++j) if (held(j)) rh += A.col(j)*d(j);
+        Matrix N = A.transpose()*A;
+        Vector g = -A.transpose()*rh;
+        for (int j = 0; j < m; ++j)
+        {
+            N(j, j) += damping*std::max(N(j, j), 1e-12) + 1e-12;
+            if (held(j))
+            {
+                N.row(j).setZero(); N.col(j).setZero();
+                N(j, j) = 1; g(j) = 0;
+            }
+        }
+        const Vector free = N.completeOrthogonalDecomposition().solve(g);
+        bool changed = false;
+        for (int j = 0; j < m; ++j)
+        {
+            if (held(j)) continue;
+            d(j) = free(j);
+            if (d(j) < lower(j)) { d(j) = lower(j); held(j) = 1; changed = true; }
+            else if (d(j) > upper(j)) { d(j) = upper(j); held(j) = 1; changed = true; }
+        }
+        if (!changed) break;
+    }
+    return d;
+}
+
+//- Unbounded least squares min |r + A d|
+inline Vector linearFit(const Vector& r, const Matrix& A)
+{
+    const double inf = std::numeric_limits<double>::infinity();
+    return boxedLinearFit
+    (
+        r, A, Vector::Constant(A.cols(), -inf), Vector::Constant(A.cols(), inf)
+    );
+}
+
+//- The interval of a step dx from x that keeps x + dx in [0, 1] and each
+//  |dx_j| <= trust (the trust region: where a linearisation from finite
+//  differences of that size is believed)
+inline void stepBounds
+(
+    const Vector& x,
+    const double trust,
+    Vector& lower,
+    Vector& upper
+)
+{
+    lower = (-x).cwiseMax(-trust);
+    upper = (Vector::Ones(x.size()) - x).cwiseMin(trust);
+}
+
+//- One Levenberg-Marquardt step from x (each component in [0, 1]) for
+//  residual r and Jacobian J (dr/dx), damping lambda (Marquardt's scaling by
+//  diag(J^T J)); the step keeps x + dx in the box and in the trust region.
+inline Vector levenbergMarquardtStep
+(
+    const Vector& x,
+    const Vector& r,
+    const Matrix& J,
+    const double lambda,
+    const double trust = std::numeric_limits<double>::infinity()
+)
+{
+    Vector lower, upper;
+    stepBounds(x, trust, lower, upper);
+    return boxedLinearFit(r, J, lower, upper, lambda);
+}
+
+//- The chi-square that the linear model r + J dx predicts
+inline double predictedChiSquare
+(
+    const Vector& r,
+    const Matrix& J,
+    const Vector& dx
+)
+{
+    return (r + J*dx).squaredNorm();
+}
+
+//- Broyden's update of J after the step dx changed the residual by dr
+inline void broydenUpdate(Matrix& J, const Vector& dx, const Vector& dr)
+{
+    const double dd = dx.squaredNorm();
+    if (dd < 1e-300) return;
+    J += (dr - J*dx)*dx.transpose()/dd;
+}
+
+//- Covariance of the parameters of a least-squares fit with normalised
+//  residuals, (J^T J)^-1 (pseudo-inverse where a direction is not seen)
+inline Matrix covariance(const Matrix& J)
+{
+    const Matrix N = J.transpose()*J;
+    return N.completeOrthogonalDecomposition().pseudoInverse();
+}
+
+
+// * * * * * * * * * * * * *  Candidate effects  * * * * * * * * * * * * * * //
+
+//- What a candidate effect's signature s (the change of the normalised
+//  residuals when it is switched on at its probe value) explains of the
+//  residual r of a model whose present parameters x (scaled to [0, 1])
+//  have the Jacobian J: the linearised joint fit of their change dx (x + dx
+//  kept in [0, 1], |dx_j| <= trust) and the effect's amplitude t in
+//  [0, tMax] (t = 1: the
+//  probe value; an effect switched on is not switched "negative").
+//  chi2Before is the present parameters' own linear optimum.
+struct Explanation
+{
+    double chi2Before = 0;   // min |r + J dx|^2 without the effect
+    double chi2After = 0;    // min |r + J dx + s t|^2
+    double amplitude = 0;    // t
+    double explained = 0;    // (chi2Before - chi2After)/chi2Before
+    Vector dx;               // the present parameters' change
+};
+
+inline Explanation explainResidual
+(
+    const Vector& r,
+    const Matrix& J,
+    const Vector& x,
+    const Vector& s,
+    const double tMax = std::numeric_limits<double>::infinity(),
+    const double trust = std::numeric_limits<double>::infinity()
+)
+{
+    const int m = int(J.cols());
+    Matrix A(r.size(), m + 1);
+    if (m) A.leftCols(m) = J;
+    A.col(m) = s;
+    Vector lower(m + 1), upper(m + 1), lx, ux;
+    stepBounds(x, trust, lx, ux);
+    lower.head(m) = lx;
+    upper.head(m) = ux;
+    lower(m) = 0;
+    upper(m) = tMax;
+    const Vector d = boxedLinearFit(r, A, lower, upper);
+
+    Explanation e;
+    const Vector d0 = m
+      ? boxedLinearFit(r, J, lower.head(m), upper.head(m)) : Vector();
+    e.chi2Before = m ? (r + J*d0).squaredNorm() : r.squaredNorm();
+    e.chi2After = (r + A*d).squaredNorm();
+    e.amplitude = d(m);
+    e.dx = d.head(m);
+    e.explained =
+        e.chi2Before > 0 ? (e.chi2Before - e.chi2After)/e.chi2Before : 0;
+    return e;
+}
+
+} // End namespace discrepancyFit
+
+#endif

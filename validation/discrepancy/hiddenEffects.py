@@ -1,0 +1,252 @@
+#!/usr/bin/env python3
+"""hiddenEffects: the discrepancy workflow on data in which an effect is hidden.
+
+Each test synthesises measurements with the project's own cases
+(sandDiscrepancy -synthesise: the study's model with an effect switched on
+that the study's present model lacks, or a coefficient moved, plus Gaussian
+noise of each observable's stated uncertainty), runs the workflow on them
+(sandDiscrepancy -study ... -measurements ...) and checks its result:
+
+  rollingResistance  calibration study, hidden mu_r,p-p = 0.3: names
+                     rollingParticleParticle, chi-square down by >= 70 %,
+                     mu_r,p-p recovered within its fitted uncertainty or 20 %
+  cohesion           calibration study, hidden W = 0.5 J/m^2: the same for
+                     cohesion
+  rollingWall        plain Hertz-Mindlin study, hidden mu_r,p-w = 0.2: the
+                     same for rollingParticleWall
+  miscalibration     calibration study, mu_r,p-w = 0.35 instead of 0.2 (a
+                     coefficient the model has): re-calibrates, names no
+                     effect
+  negativeControl    calibration study, data from the present model itself:
+                     names no effect
+  airCoupling        chamber study (DEM only) against pocket masses of a
+                     coupled shot under the three vent settings: names
+                     airCoupling, chi-square down by >= 70 %
+  badInput           malformed measurement files and studies: each stops
+                     with an error naming the file and the entry (no runs)
+
+  hiddenEffects.py rollingResistance      one test (names above)
+
+The calibration tests share one run store (validation/build/discrepancy/
+store): the present model's runs and sensitivities are made once.
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+BUILD = os.path.join(ROOT, 'validation', 'build', 'discrepancy')
+STORE = os.path.join(BUILD, 'store')
+
+# test: (study, synthesise options, seed, expected effect or None,
+#        hidden parameter (result key, true value) or None)
+TESTS = {
+    'rollingResistance': ('calibration', ['-set', 'muRpp=0.3'], 1,
+                          'rollingParticleParticle',
+                          ('rollingParticleParticle_muRpp', 0.3)),
+    'cohesion': ('calibration', ['-set', 'W=0.5'], 2, 'cohesion',
+                 ('cohesion_W', 0.5)),
+    'rollingWall': ('hertzMindlin', ['-set', 'muRpw=0.2'], 3,
+                    'rollingParticleWall',
+                    ('rollingParticleWall_muRpw', 0.2)),
+    'miscalibration': ('calibration', ['-set', 'muRpw=0.35'], 4, None,
+                       ('muRpw', 0.35)),
+    'negativeControl': ('calibration', [], 5, None, None),
+    'airCoupling': ('chamber', ['-switchOn', 'airCoupling'], 6,
+                    'airCoupling', None),
+}
+
+
+def run(cmd, log, cwd=None):
+    with open(log, 'w') as f:
+        p = subprocess.run(cmd, cwd=cwd, stdout=f, stderr=subprocess.STDOUT)
+    return p.returncode
+
+
+def value(result, entry):
+    out = subprocess.run(['foamDictionary', '-entry', entry, '-value',
+                          result], stdout=subprocess.PIPE,
+                         stderr=subprocess.DEVNULL, text=True)
+    if out.returncode:
+        return None
+    return out.stdout.strip()
+
+
+def hidden_effect_test(name):
+    study, synth, seed, expected, hidden = TESTS[name]
+    work = os.path.join(BUILD, name)
+    if os.path.exists(work):
+        shutil.rmtree(work)
+    os.makedirs(work)
+    studyDir = os.path.join(HERE, study)
+    data = os.path.join(work, 'measurements.csv')
+    t0 = time.time()
+    if run(['sandDiscrepancy', '-study', studyDir, '-synthesise', data,
+            '-seed', str(seed), '-cache', STORE] + synth,
+           os.path.join(work, 'log.synthesise')):
+        raise SystemExit('hiddenEffects: -synthesise failed; see %s'
+                         % os.path.join(work, 'log.synthesise'))
+    out = os.path.join(work, 'result')
+    if run(['sandDiscrepancy', '-study', studyDir, '-measurements', data,
+            '-output', out, '-cache', STORE],
+           os.path.join(work, 'log.sandDiscrepancy')):
+        raise SystemExit('hiddenEffects: the workflow failed; see %s'
+                         % os.path.join(work, 'log.sandDiscrepancy'))
+    seconds = time.time() - t0
+    result = os.path.join(out, 'result')
+    named = value(result, 'namedEffects')
+    named = re.findall(r'\w+', named or '')
+    named = [n for n in named if not n.isdigit()]
+    chi2 = {k: float(value(result, 'chiSquare/' + k))
+            for k in ('present', 'recalibrated', 'final')}
+    reduction = 1 - chi2['final']/chi2['present']
+    print('%s: %s; hidden %s; named %s; chi-square %.4g -> %.4g (re-'
+          'calibrated %.4g), %.0f %% smaller; %s runs made, %.0f s'
+          % (name, study, ' '.join(synth) or '(nothing)',
+             ', '.join(named) or 'none', chi2['present'], chi2['final'],
+             chi2['recalibrated'], 100*reduction,
+             value(result, 'runsMade'), seconds))
+    failures = []
+    if expected is None:
+        if named:
+            failures.append('named %s, expected none' % named)
+    else:
+        if named[:1] != [expected]:
+            failures.append('named %s, expected %s first'
+                            % (named or 'none', expected))
+        if reduction < 0.7:
+            failures.append('chi-square down by %.0f %%, asked >= 70 %%'
+                            % (100*reduction))
+    if hidden:
+        key, truth = hidden
+        v = value(result, 'parameters/%s/value' % key)
+        s = value(result, 'parameters/%s/uncertainty' % key)
+        if v is None:
+            failures.append('no fitted %s in the result' % key)
+        else:
+            v, s = float(v), float(s)
+            tol = max(s, 0.2*truth)
+            print('  %s: fitted %.4g +- %.2g, hidden %.4g (off by %.0f %%; '
+                  'allowed %.3g)' % (key, v, s, truth,
+                                     100*abs(v - truth)/truth, tol))
+            if abs(v - truth) > tol:
+                failures.append('%s = %.4g, hidden %.4g: off by more than '
+                                'its uncertainty %.2g and 20 %%'
+                                % (key, v, truth, s))
+    print('  report: %s' % os.path.join(out, 'report.md'))
+    if failures:
+        for f in failures:
+            print('FAIL: ' + f)
+        return 1
+    print('PASS')
+    return 0
+
+
+def bad_input_test():
+    """Each bad input stops, naming the file and the entry."""
+    work = os.path.join(BUILD, 'badInput')
+    if os.path.exists(work):
+        shutil.rmtree(work)
+    os.makedirs(work)
+    study = os.path.join(HERE, 'calibration')
+
+    def csv(name, text):
+        path = os.path.join(work, name)
+        with open(path, 'w') as f:
+            f.write('experiment,observable,value,uncertainty\n' + text)
+        return path
+
+    def bad_study(name, old, new):
+        d = os.path.join(work, name)
+        os.makedirs(d)
+        with open(os.path.join(study, 'studyDict')) as f:
+            text = f.read()
+        if old not in text:
+            raise SystemExit('badInput: %r not in the study' % old)
+        text = text.replace(old, new, 1).replace(
+            '"../effectsLibrary"', '"%s"' % os.path.join(HERE,
+                                                          'effectsLibrary'))
+        with open(os.path.join(d, 'studyDict'), 'w') as f:
+            f.write(text)
+        return d
+
+    good = 'sandPile,height,0.015,0.001\n'
+    cases = [
+        ('five fields', study, csv('a.csv', 'sandPile,height,0.01,0.001,7\n'),
+         ['a.csv line 2', '5 fields']),
+        ('unknown observable', study,
+         csv('b.csv', good + 'sandPile,heigth,0.01,0.001\n'),
+         ['b.csv line 3', 'no observable heigth']),
+        ('negative uncertainty', study,
+         csv('c.csv', 'slump,spread,0.09,-0.002\n'),
+         ['c.csv line 2', 'uncertainty', 'positive']),
+        ('value not a number', study,
+         csv('d.csv', good + 'slump,spread,abc,0.002\n'),
+         ['d.csv line 3', "'abc'"]),
+        ('measured twice', study, csv('e.csv', good + good),
+         ['e.csv line 3', 'twice']),
+        ('missing measurement file', study, os.path.join(work, 'none.csv'),
+         ['none.csv']),
+        ('range inverted', bad_study('s1', 'range (0.2 1.0)', 'range (1.0 0.2)'),
+         csv('f.csv', good), ['studyDict', 'range (1 0.2)', 'muSpp']),
+        ('value outside range', bad_study('s2', 'value 0.6', 'value 1.6'),
+         csv('g.csv', good), ['studyDict', 'value 1.6', 'muSpp']),
+        ('missing keyword', bad_study('s3', 'column 2; value final;',
+                                      'value final;'),
+         csv('h.csv', good), ['studyDict', 'column']),
+        ('unknown reduction', bad_study('s4', 'value mean;', 'value median;'),
+         csv('i.csv', good), ['studyDict', 'median']),
+        ('unknown experiment', bad_study('s5', 'experiment sandPile;',
+                                         'experiment sandPil;'),
+         csv('j.csv', good), ['studyDict', 'sandPil']),
+        ('negative significance', bad_study('s6', 'significance    0.01;',
+                                            'significance    -0.01;'),
+         csv('k.csv', good), ['studyDict', 'significance']),
+    ]
+    failures = 0
+    for what, st, meas, words in cases:
+        p = subprocess.run(['sandDiscrepancy', '-study', st, '-measurements',
+                            meas, '-output', os.path.join(work, 'out'),
+                            '-cache', os.path.join(work, 'store')],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           text=True)
+        text = ' '.join(p.stdout.split())
+        missing = [w for w in words if w not in text]
+        ok = p.returncode != 0 and 'FATAL' in text and not missing
+        print('%-26s %s%s' % (what, 'stops, naming ' + ', '.join(words)
+                              if ok else 'FAIL',
+                              '' if ok else ': rc %d, missing %s\n%s'
+                              % (p.returncode, missing, text[-600:])))
+        failures += not ok
+    if os.path.exists(os.path.join(work, 'store')) and \
+            os.listdir(os.path.join(work, 'store')):
+        print('FAIL: a bad input started a run')
+        failures += 1
+    print('PASS' if not failures else 'FAIL: %d of %d' % (failures,
+                                                          len(cases)))
+    return 1 if failures else 0
+
+
+def main():
+    if not os.environ.get('SANDSHOT_DIR'):
+        raise SystemExit('hiddenEffects: source etc/bashrc first')
+    names = sys.argv[1:] or list(TESTS) + ['badInput']
+    os.makedirs(BUILD, exist_ok=True)
+    rc = 0
+    for n in names:
+        if n == 'badInput':
+            rc |= bad_input_test()
+        elif n in TESTS:
+            rc |= hidden_effect_test(n)
+        else:
+            raise SystemExit('hiddenEffects: no test %s (%s, badInput)'
+                             % (n, ', '.join(TESTS)))
+    sys.exit(rc)
+
+
+if __name__ == '__main__':
+    main()
