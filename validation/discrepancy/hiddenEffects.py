@@ -27,9 +27,11 @@ noise of each observable's stated uncertainty), runs the workflow on them
 
   hiddenEffects.py rollingResistance      one test (names above)
 
-The calibration tests share one run store (validation/build/discrepancy/
-store): the present model's runs and sensitivities are made once.
+The tests share one run store (validation/build/discrepancy/store-<hash>,
+the hash of the library cases' files and the solver's build): the
+calibration study's present-model runs and sensitivities are made once.
 """
+import hashlib
 import os
 import re
 import shutil
@@ -40,7 +42,28 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 BUILD = os.path.join(ROOT, 'validation', 'build', 'discrepancy')
-STORE = os.path.join(BUILD, 'store')
+CASES = ('run/calibration/sandPile', 'run/calibration/slump',
+         'run/disamatic')
+
+
+def store_dir():
+    """The run store shared by the tests, one per state of the cases and
+    the solver: its keys are the edits only, so a changed case or a rebuilt
+    solver must not find the old runs."""
+    h = hashlib.sha1()
+    files = subprocess.run(['git', 'ls-files'] + list(CASES), cwd=ROOT,
+                           stdout=subprocess.PIPE, text=True).stdout.split()
+    for f in sorted(files):
+        h.update(f.encode())
+        with open(os.path.join(ROOT, f), 'rb') as fh:
+            h.update(fh.read())
+    for b in (os.path.join(os.environ.get('FOAM_USER_APPBIN', ''),
+                           'sandShotFoam'),
+              os.path.join(os.environ.get('FOAM_USER_LIBBIN', ''),
+                           'libsandShotLagrangian.so')):
+        if os.path.exists(b):
+            h.update(str(os.path.getmtime(b)).encode())
+    return os.path.join(BUILD, 'store-' + h.hexdigest()[:12])
 
 # test: (study, synthesise options, seed, expected effect or None,
 #        hidden parameter (result key, true value) or None)
@@ -234,6 +257,8 @@ def bad_input_test():
 def main():
     if not os.environ.get('SANDSHOT_DIR'):
         raise SystemExit('hiddenEffects: source etc/bashrc first')
+    global STORE
+    STORE = store_dir()
     names = sys.argv[1:] or list(TESTS) + ['badInput']
     os.makedirs(BUILD, exist_ok=True)
     rc = 0

@@ -413,11 +413,17 @@ static fitResult fit
         }
     }
 
+    // (J^T J)^-1, scaled by the reduced chi-square where it exceeds 1 (the
+    // runs' own scatter is in the residuals, not in the uncertainties)
     const df::Matrix C = df::covariance(f.J);
+    const double birge = std::max
+    (
+        1.0, f.chi2()/std::max(double(f.r.size() - m), 1.0)
+    );
     f.sigma.resize(m);
     for (label j = 0; j < m; ++j)
     {
-        f.sigma(j) = std::sqrt(std::max(C(j, j), 0.0))
+        f.sigma(j) = std::sqrt(std::max(C(j, j), 0.0)*birge)
            *(f.parameters[j].upper - f.parameters[j].lower);
     }
     return f;
@@ -762,6 +768,8 @@ int main(int argc, char *argv[])
 
     // 3.-4. Candidate effects, one at a time
     std::vector<word> named;
+    struct addedEffect { word name; double chi2Before, chi2After, explained; };
+    std::vector<addedEffect> added;
     std::vector<std::pair<std::string, df::Vector>> stages
     {
         {"present", r0}, {"re-calibrated", rRecalibrated}
@@ -1090,6 +1098,7 @@ int main(int argc, char *argv[])
             break;
         }
         named.push_back(name);
+        added.push_back({name, chi2Before, chi2After, c.x.explained});
         current = next;
         stages.push_back({"with " + name, current.r});
         writeReport();
@@ -1134,6 +1143,16 @@ int main(int argc, char *argv[])
         os.writeEntry("recalibrated", chi2Recalibrated);
         os.writeEntry("final", chi2Final);
         os.writeEntry("reduction", 1 - chi2Final/chi2Present);
+        os.endBlock();
+        os.beginBlock("effects");
+        for (const auto& a : added)
+        {
+            os.beginBlock(a.name);
+            os.writeEntry("explained", a.explained);
+            os.writeEntry("chiSquareBefore", a.chi2Before);
+            os.writeEntry("chiSquareAfter", a.chi2After);
+            os.endBlock();
+        }
         os.endBlock();
         os.beginBlock("parameters");
         for (size_t j = 0; j < current.parameters.size(); ++j)

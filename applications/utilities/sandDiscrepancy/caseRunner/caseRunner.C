@@ -169,14 +169,16 @@ void Foam::caseRunner::prepare(const job& j) const
     }
     for (const auto& e : j.edits)
     {
+        // From the clone: $FOAM_CASE in its #include lines is the clone
+        const std::string inClone = "cd " + quoted(j.dir) + " && ";
         const fileName file = j.dir/e.file;
         // The entry must be there: -set would add a misspelt one silently
         if
         (
             shell
             (
-                "foamDictionary -entry " + quoted(e.entry) + ' '
-              + quoted(file) + " > /dev/null 2>&1"
+                inClone + "foamDictionary -entry " + quoted(e.entry) + ' '
+              + quoted(e.file) + " > /dev/null 2>&1"
             )
         )
         {
@@ -190,8 +192,9 @@ void Foam::caseRunner::prepare(const job& j) const
         (
             shell
             (
-                "foamDictionary -entry " + quoted(e.entry) + " -set "
-              + quoted(e.value) + ' ' + quoted(file) + " > /dev/null"
+                inClone + "foamDictionary -entry " + quoted(e.entry)
+              + " -set " + quoted(e.value) + ' ' + quoted(e.file)
+              + " > /dev/null"
             )
         )
         {
