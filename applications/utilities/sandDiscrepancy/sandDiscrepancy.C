@@ -582,14 +582,16 @@ int main(int argc, char *argv[])
     {
         FatalErrorInFunction << "give -study DIR" << exit(FatalError);
     }
-    const fileName studyDir = args.get<fileName>("study").expand();
+    fileName studyDir = args.get<fileName>("study").expand();
+    if (!studyDir.isAbsolute()) studyDir = cwd()/studyDir;
     const discrepancyStudy study(studyDir);
     const label jobs = args.getOrDefault<label>("jobs", study.jobs());
 
     // Synthetic measurements: the study's own cases, noise added
     if (args.found("synthesise"))
     {
-        const fileName out = args.get<fileName>("synthesise");
+        fileName out = args.get<fileName>("synthesise").expand();
+        if (!out.isAbsolute()) out = cwd()/out;
         discrepancyStudy::state m = study.presentModel();
         std::istringstream on(args.getOrDefault<string>("switchOn", ""));
         for (std::string e; on >> e;)
@@ -681,30 +683,85 @@ int main(int argc, char *argv[])
             << "give -measurements FILE (or -synthesise FILE)"
             << exit(FatalError);
     }
-    const measurements meas =
+    const measurements measured =
         readMeasurements(args.get<fileName>("measurements").expand(), study);
+    auto absolute = [](fileName f)
+    {
+        f.expand();
+        return f.isAbsolute() ? f : fileName(cwd()/f);
+    };
     const fileName outDir =
-        args.getOrDefault<fileName>("output", studyDir/"result").expand();
+        absolute(args.getOrDefault<fileName>("output", studyDir/"result"));
     mkDir(outDir);
     const fileName store =
-        args.getOrDefault<fileName>("cache", outDir/"runs").expand();
+        absolute(args.getOrDefault<fileName>("cache", outDir/"runs"));
     const label maxEffects =
         args.getOrDefault<label>("maxEffects", study.maxEffects());
-    const label N = label(meas.observable.size());
+    const label N = label(measured.observable.size());
     const double alpha = study.significance();
 
     caseRunner runner(study, store, jobs);
-    const residuals res(study, meas, runner);
     std::ostringstream md;
     md << "# Discrepancy study: " << studyDir.name() << "\n\n"
-       << "Study `" << study.dictFile() << "`, measurements `" << meas.file
-       << "` (" << N << " observables). Significance " << alpha
-       << ", an effect is named when it explains at least "
+       << "Study `" << study.dictFile() << "`, measurements `"
+       << measured.file << "` (" << N << " observables). Significance "
+       << alpha << ", an effect is named when it explains at least "
        << 100*study.minExplained() << " % of the discrepancy.\n\n";
     auto writeReport = [&]()
     {
         std::ofstream(outDir/"report.md") << md.str();
     };
+
+    // 0. The runs' own scatter: realisations of the present model, their
+    // spread added to each measurement's uncertainty (a model that is
+    // right still misses a measurement by its own scatter)
+    measurements meas = measured;
+    if (study.scatter().runs > 0)
+    {
+        Info<< "sandDiscrepancy: 0. the runs' own scatter" << endl;
+        std::vector<discrepancyStudy::state> real;
+        for (label k = 0; k <= study.scatter().runs; ++k)
+        {
+            real.push_back(study.presentModel());
+            real.back().realisation = k;
+        }
+        const auto all = runner.evaluate(real, "0. the runs' own scatter");
+        df::Matrix Y(N, all.size());
+        for (size_t k = 0; k < all.size(); ++k)
+        {
+            for (label i = 0; i < N; ++i)
+            {
+                Y(i, k) = all[k][measured.observable[i]];
+            }
+        }
+        const df::Vector mean = Y.rowwise().mean();
+        const df::Vector sd =
+            ((Y.colwise() - mean).array().square().rowwise().sum()
+           /double(all.size() - 1)).sqrt();
+        meas.uncertainty =
+            (measured.uncertainty.array().square() + sd.array().square())
+           .sqrt();
+        md << "## 0. The runs' own scatter\n\n"
+           << all.size() << " realisations of the present model ("
+           << study.scatter().where.entry << " nudged by "
+           << study.scatter().relativeChange << " relative, "
+           << "too little to matter physically; the granular flow is "
+           << "chaotic). Their standard deviation is added to each "
+           << "measurement's uncertainty in quadrature, and the residuals "
+           << "below are normalised by the sum.\n\n"
+           << "| observable | measurement uncertainty | runs' scatter | "
+           << "uncertainty used |\n|---|---|---|---|\n";
+        for (label i = 0; i < N; ++i)
+        {
+            const auto& o = study.observables()[meas.observable[i]];
+            md << "| " << o.experiment << '/' << o.name << " | "
+               << num(measured.uncertainty(i), 3) << " | " << num(sd(i), 3)
+               << " | " << num(meas.uncertainty(i), 3) << " |\n";
+        }
+        md << "\n";
+        writeReport();
+    }
+    const residuals res(study, meas, runner);
 
     // 1. The present model
     Info<< "sandDiscrepancy: 1. the present model" << endl;

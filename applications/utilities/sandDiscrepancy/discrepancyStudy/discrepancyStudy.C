@@ -289,6 +289,23 @@ Foam::discrepancyStudy::discrepancyStudy(const fileName& dir)
         for (const word& x : e.experiments) findExperiment(x);
     }
 
+    // The runs' own scatter (optional)
+    if (dict.found("scatter"))
+    {
+        const dictionary& d = dict.subDict("scatter");
+        scatter_.where.file = d.get<fileName>("file");
+        scatter_.where.entry = d.get<string>("entry");
+        scatter_.value = d.get<scalar>("value");
+        scatter_.relativeChange = d.get<scalar>("relativeChange");
+        scatter_.runs = d.get<label>("runs");
+        if (scatter_.runs < 1 || !(scatter_.relativeChange > 0))
+        {
+            FatalIOErrorInFunction(d)
+                << "runs must be >= 1 and relativeChange > 0"
+                << exit(FatalIOError);
+        }
+    }
+
     // Settings
     const dictionary& w = dict.subDict("workflow");
     finiteDifferenceStep_ = w.get<scalar>("finiteDifferenceStep");
@@ -447,6 +464,17 @@ std::vector<Foam::discrepancyStudy::edit> Foam::discrepancyStudy::edits
     {
         add(coefficients_[i].where, number(m.coefficients[i]));
     }
+    if (m.realisation > 0)
+    {
+        add
+        (
+            scatter_.where,
+            number
+            (
+                scatter_.value*(1 + m.realisation*scatter_.relativeChange)
+            )
+        );
+    }
     for (const effect& e : effects_)
     {
         if (!acts(e, x)) continue;      // its entries may not be there
@@ -493,6 +521,11 @@ std::string Foam::discrepancyStudy::describe(const state& m) const
             }
             os << ')';
         }
+    }
+    if (m.realisation > 0)
+    {
+        os << (os.tellp() > 0 ? ", " : "") << "realisation "
+           << m.realisation;
     }
     return os.str().empty() ? std::string("(no coefficients)") : os.str();
 }

@@ -105,6 +105,18 @@ public:
     {
         std::vector<scalar> coefficients;
         std::map<word, std::vector<scalar>> effectsOn;
+        label realisation = 0;  // > 0: the scatter entry nudged (scatter)
+    };
+
+    //- How the runs' own scatter is found: an entry nudged by a change too
+    //  small to matter physically (relativeChange) gives another
+    //  realisation of the granular flow (it is chaotic)
+    struct scatterSpec
+    {
+        caseEntry where;
+        scalar value = 0;
+        scalar relativeChange = 0;
+        label runs = 0;         // 0: no scatter runs
     };
 
     //- One edit of a clone: file, entry, value as text
@@ -124,6 +136,8 @@ private:
     std::vector<observable> observables_;
     std::vector<parameter> coefficients_;
     std::vector<effect> effects_;
+
+    scatterSpec scatter_;
 
     //- Effects the starting model has, at fixed values (not fitted)
     std::map<word, std::vector<scalar>> presentEffects_;
@@ -162,6 +176,8 @@ public:
     //- Whether the effect is in the starting model at fixed values
     bool isPresentEffect(const word& name) const
     { return presentEffects_.count(name) > 0; }
+
+    const scatterSpec& scatter() const { return scatter_; }
 
     scalar finiteDifferenceStep() const { return finiteDifferenceStep_; }
     label maxIterations() const { return maxIterations_; }
