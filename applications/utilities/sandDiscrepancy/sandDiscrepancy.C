@@ -10,6 +10,9 @@ Description
     model, which effect it is; adds it, fits it and shows the gap before
     and after. Real reruns of the project's cases throughout.
 
+    0. The runs' own scatter (when the study asks for it): realisations
+       of the present model, their spread added to each measurement's
+       uncertainty in quadrature.
     1. The present model: normalised residuals (simulated - measured)/
        uncertainty, chi-square, the observables beyond their uncertainty.
     2. Re-calibration of the present coefficients within their ranges
