@@ -306,6 +306,12 @@ public:
 
 // * * * * * * * * * * * * * * * * * The fit * * * * * * * * * * * * * * * * //
 
+// Degrees of freedom of a fit of m parameters to n observables (at least 1)
+static int dofOf(const label n, const label m)
+{
+    return std::max(int(n - m), 1);
+}
+
 struct fitResult
 {
     discrepancyStudy::state model;
@@ -390,39 +396,32 @@ static fitResult fit
         os << "iteration " << it + 1 << ": " << study.describe(trial)
            << ", chi2 " << rt.squaredNorm() << " (predicted " << predicted
            << ", was " << f.chi2() << ")";
-        if (rt.squaredNorm() < f.chi2())
-        {
-            const double gain = f.chi2() - rt.squaredNorm();
-            const double before = f.chi2();
-            f.model = trial;
-            f.x = scaledOf(f.parameters, trial);
-            f.r = rt;
-            lambda = std::max(lambda/10, 1e-4);
-            os << ": accepted";
-            f.log.push_back(os.str());
-            std::cout << "  " << os.str() << std::endl;
-            if (gain < 0.02*before)
-            {
-                f.log.push_back("chi2 fell by less than 2 %: converged");
-                break;
-            }
-        }
-        else
+        const double before = f.chi2();
+        const bool accepted = rt.squaredNorm() < before;
+        os << (accepted ? ": accepted" : ": rejected (damping up)");
+        f.log.push_back(os.str());
+        std::cout << "  " << os.str() << std::endl;
+        if (!accepted)
         {
             lambda *= 10;
-            os << ": rejected (damping up)";
-            f.log.push_back(os.str());
-            std::cout << "  " << os.str() << std::endl;
+            continue;
+        }
+        f.model = trial;
+        f.x = scaledOf(f.parameters, trial);
+        f.r = rt;
+        lambda = std::max(lambda/10, 1e-4);
+        if (before - f.chi2() < 0.02*before)
+        {
+            f.log.push_back("chi2 fell by less than 2 %: converged");
+            break;
         }
     }
 
     // (J^T J)^-1, scaled by the reduced chi-square where it exceeds 1 (the
     // runs' own scatter is in the residuals, not in the uncertainties)
     const df::Matrix C = df::covariance(f.J);
-    const double birge = std::max
-    (
-        1.0, f.chi2()/std::max(double(f.r.size() - m), 1.0)
-    );
+    const double birge =
+        std::max(1.0, f.chi2()/dofOf(label(f.r.size()), m));
     f.sigma.resize(m);
     for (label j = 0; j < m; ++j)
     {
@@ -441,11 +440,6 @@ static std::string num(const double v, const int p = 4)
     os.precision(p);
     os << v;
     return os.str();
-}
-
-static int dofOf(const label n, const label m)
-{
-    return std::max(int(n - m), 1);
 }
 
 // The residual table of several models
@@ -901,9 +895,9 @@ int main(int argc, char *argv[])
             df::Explanation x;
             label at = 0;           // the linearisation point of x
             df::Vector s;           // its signature there
-            std::vector<discrepancyStudy::state> probe;     // per point
             double tMax = 1;
             bool probed = false;
+            bool significant = false;
         };
         std::vector<candidate> cands;
         std::vector<discrepancyStudy::state> probes;
@@ -947,9 +941,8 @@ int main(int argc, char *argv[])
                 }
                 for (const auto& pt : points)
                 {
-                    c.probe.push_back(pt.model);
-                    c.probe.back().effectsOn[e.name] = v;
-                    probes.push_back(c.probe.back());
+                    probes.push_back(pt.model);
+                    probes.back().effectsOn[e.name] = v;
                 }
             }
             cands.push_back(c);
@@ -969,14 +962,13 @@ int main(int argc, char *argv[])
                 df::Explanation x;
                 if (c.e->parameters.empty())
                 {
-                    // a switch is on or off: t = 1
-                    x = df::explainResidual(pt.r, pt.J, pt.x, s, 1, trust);
-                    const df::Explanation on = df::explainResidual
+                    // a switch is on or off: the coefficients' best fit to
+                    // the residual with it on (t = 1)
+                    x = df::explainResidual
                     (
                         pt.r + s, pt.J, pt.x, 0*s, 0, trust
                     );
-                    x.chi2After = on.chi2Before;
-                    x.dx = on.dx.size() ? on.dx : x.dx;
+                    x.chi2After = x.chi2Before;
                     x.amplitude = 1;
                 }
                 else
@@ -996,10 +988,11 @@ int main(int argc, char *argv[])
             }
             const double drop = c.x.chi2Before - c.x.chi2After;
             const int np = std::max(int(c.e->parameters.size()), 1);
-            const bool significant =
+            c.significant =
                 drop > df::chiSquareQuantile(alpha, np)
              && c.x.explained >= study.minExplained();
-            c.status = significant ? "explains it" : "does not explain it";
+            c.status =
+                c.significant ? "explains it" : "does not explain it";
         }
         std::stable_sort
         (
@@ -1013,15 +1006,16 @@ int main(int argc, char *argv[])
         label best = -1;
         for (size_t i = 0; i < cands.size(); ++i)
         {
-            if (cands[i].status == "explains it") { best = label(i); break; }
+            if (cands[i].significant) { best = label(i); break; }
         }
         md << "| effect | what it is | explains | chi-square with it "
            << "(linearised) | its parameter (linear estimate) | from | |\n"
            << "|---|---|---|---|---|---|---|\n";
         std::vector<std::string> sigNames{"-residual"};
         std::vector<df::Vector> sigs{-current.r};
-        for (const auto& c : cands)
+        for (size_t i = 0; i < cands.size(); ++i)
         {
+            const candidate& c = cands[i];
             md << "| " << c.e->name << " | " << c.e->description << " | ";
             if (c.probed)
             {
@@ -1047,8 +1041,8 @@ int main(int argc, char *argv[])
             {
                 md << " | | | ";
             }
-            md << " | " << (&c == &cands[std::max(best, label(0))]
-                && best >= 0 ? "**named**" : c.status) << " |\n";
+            md << " | " << (label(i) == best ? "**named**" : c.status)
+               << " |\n";
         }
         md << "\n(explains: the part of the chi-square " << num(chi2)
            << " of the model now that the effect removes in the linearised "

@@ -118,17 +118,26 @@ std::string Foam::caseRunner::key
 }
 
 
+Foam::fileName Foam::caseRunner::dirOf
+(
+    const discrepancyStudy::experiment& x,
+    const std::string& key
+) const
+{
+    std::ostringstream os;
+    os << x.name << '-' << std::hex << std::setw(16) << std::setfill('0')
+       << std::hash<std::string>()(key);
+    return store_/os.str();
+}
+
+
 Foam::fileName Foam::caseRunner::runDir
 (
     const discrepancyStudy::state& m,
     const discrepancyStudy::experiment& x
 ) const
 {
-    const std::string k = key(x, study_.edits(m, x));
-    std::ostringstream os;
-    os << x.name << '-' << std::hex << std::setw(16) << std::setfill('0')
-       << std::hash<std::string>()(k);
-    return store_/os.str();
+    return dirOf(x, key(x, study_.edits(m, x)));
 }
 
 
@@ -323,7 +332,7 @@ std::vector<std::vector<Foam::scalar>> Foam::caseRunner::evaluate
             j.x = &x;
             j.edits = study_.edits(states[s], x);
             j.key = key(x, j.edits);
-            j.dir = runDir(states[s], x);
+            j.dir = dirOf(x, j.key);
             j.what = x.name + " (" + study_.describe(states[s]) + ")";
             dirs[s][x.name] = j.dir;
             if (seen.insert(j.dir).second) jobs.push_back(j);

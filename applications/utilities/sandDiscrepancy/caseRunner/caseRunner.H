@@ -55,6 +55,13 @@ class caseRunner
         const std::vector<discrepancyStudy::edit>& edits
     ) const;
 
+    //- The run folder of a key in the store
+    fileName dirOf
+    (
+        const discrepancyStudy::experiment& x,
+        const std::string& key
+    ) const;
+
     //- Clone the case into dir and apply the edits
     void prepare(const job& j) const;
 
