@@ -66,7 +66,12 @@ def store_dir():
     return os.path.join(BUILD, 'store-' + h.hexdigest()[:12])
 
 # test: (study, synthesise options, seed, expected effect or None,
-#        hidden parameter (result key, true value) or None)
+#        hidden parameter (result key, true value) or None).
+# The hidden values are the chamber's own (mu_r,p-p 0.3, mu_r,p-w 0.2,
+# run/disamatic/constant/greenSandCoefficients), cohesion at the library's
+# probe value (0.5 J/m^2: the chamber's 0.05 hardly shows in these tests)
+# and, for the mis-calibration, mu_r,p-w 0.35 instead of 0.2 (a shift of a
+# third of its range); the seeds are arbitrary and fixed.
 TESTS = {
     'rollingResistance': ('calibration', ['-set', 'muRpp=0.3'], 1,
                           'rollingParticleParticle',
