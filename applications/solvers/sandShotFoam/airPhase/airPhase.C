@@ -5,6 +5,7 @@
 #include "airPhase.H"
 #include "zeroGradientFvPatchFields.H"
 #include "ventPressureFvPatchScalarField.H"
+#include "extrapolatedCalculatedFvPatchFields.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -100,6 +101,34 @@ Foam::tmp<Foam::volScalarField> Foam::airPhase::theta
     }
 
     return tTheta;
+}
+
+
+Foam::tmp<Foam::volVectorField> Foam::airPhase::reconstruct
+(
+    const tmp<surfaceScalarField>& tssf
+) const
+{
+    const surfaceScalarField& ssf = tssf();
+    tmp<volVectorField> tRecon
+    (
+        new volVectorField
+        (
+            IOobject
+            (
+                "volIntegrate(" + ssf.name() + ')',
+                ssf.instance(),
+                mesh_,
+                IOobject::NO_READ,
+                IOobject::NO_WRITE
+            ),
+            reconstructInverse_() & fvc::surfaceSum(SfHat_()*ssf),
+            extrapolatedCalculatedFvPatchField<vector>::typeName
+        )
+    );
+    tssf.clear();
+    tRecon.ref().correctBoundaryConditions();
+    return tRecon;
 }
 
 
@@ -236,6 +265,16 @@ void Foam::airPhase::couple(const bool coupled)
         )
     );
 
+    SfHat_.reset(new surfaceVectorField("SfHat", mesh_.Sf()/mesh_.magSf()));
+    reconstructInverse_.reset
+    (
+        new volTensorField
+        (
+            "reconstructInverse",
+            inv(fvc::surfaceSum(SfHat_()*mesh_.Sf()))
+        )
+    );
+
     setRefCell(p_(), pimple_->dict(), pRefCell_, pRefValue_);
     mesh_.setFluxRequired(p_->name());
 
@@ -358,7 +397,7 @@ void Foam::airPhase::solve
             (
                 UEqn
              ==
-                fvc::reconstruct
+                reconstruct
                 (
                     phiForces/rAUf - fvc::snGrad(p)*mesh_.magSf()
                 )
@@ -409,7 +448,7 @@ void Foam::airPhase::solve
                     p.relax();
 
                     U = HbyA
-                      + rAU*fvc::reconstruct
+                      + rAU*reconstruct
                         (
                             (phiForces - pEqn.flux()/alphacf)/rAUf
                         );

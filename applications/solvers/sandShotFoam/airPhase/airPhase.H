@@ -109,6 +109,12 @@ class airPhase
             label pRefCell_;
             scalar pRefValue_;
 
+            //- fvc::reconstruct's face-normal weights and the inverse of
+            //  their cell sums: the mesh does not move, so they are built
+            //  once instead of at every call (four calls a time step)
+            autoPtr<surfaceVectorField> SfHat_;
+            autoPtr<volTensorField> reconstructInverse_;
+
 
     // Private Member Functions
 
@@ -121,6 +127,13 @@ class airPhase
         (
             const basicKinematicCollidingCloud& cloud,
             const bool injectedOnly = false
+        ) const;
+
+        //- fvc::reconstruct(ssf) with the cached mesh weights: the same
+        //  arithmetic, so the same digits
+        tmp<volVectorField> reconstruct
+        (
+            const tmp<surfaceScalarField>& tssf
         ) const;
 
 
