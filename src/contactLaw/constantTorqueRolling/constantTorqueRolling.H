@@ -40,21 +40,26 @@ inline vec3 constantTorqueRolling
     double dt
 )
 {
+    if (p.rollingResistance <= 0)
+    {
+        return vec3();
+    }
     const vec3 w =
         p.rollingSpinTangential
       ? g.relativeSpin - dot(g.relativeSpin, g.normal)*g.normal
       : g.relativeSpin;
-    const double spin = mag(w);
-    if (spin <= 0 || p.rollingResistance <= 0)
+    const double spinSqr = dot(w, w);
+    if (spinSqr <= 0)
     {
         return vec3();
     }
+    const double spin = std::sqrt(spinSqr);
 
     double torque = p.rollingResistance*g.effectiveRadius*normalForceMag;
-    const double stopping = spin/(dt*g.inverseInertiaSum);
-    if (torque > stopping)
+    const double stopScale = dt*g.inverseInertiaSum;
+    if (torque*stopScale > spin)
     {
-        torque = stopping;
+        torque = spin/stopScale;
     }
 
     return (-torque/spin)*w;

@@ -136,6 +136,12 @@ struct contactParameters
     double rollingResistance = 0;        // mu_r
     double cohesionEnergy = 0;           // W
     bool rollingSpinTangential = false;  // oppose w_rel without twist
+
+    // Derived once here, not per contact (the kernel's square roots):
+    // N_n = normalDampingFactor sqrt(m* sqrt(R* delta)),
+    // N_t = tangentialDampingFactor sqrt(m* sqrt(R* delta))
+    double normalDampingFactor = 0;      // 2 sqrt(5/6) beta sqrt(2 E*)
+    double tangentialDampingFactor = 0;  // 2 sqrt(5/6) beta sqrt(8 G*)
 };
 
 
@@ -168,6 +174,12 @@ inline contactParameters makeContactParameters
     p.rollingResistance = c.rollingResistance;
     p.cohesionEnergy = c.cohesionEnergy;
     p.rollingSpinTangential = c.rollingSpinTangential;
+
+    const double dampingScale = 2*std::sqrt(5.0/6.0)*p.dampingRatio;
+    p.normalDampingFactor =
+        dampingScale*std::sqrt(2*p.effectiveYoungsModulus);
+    p.tangentialDampingFactor =
+        dampingScale*std::sqrt(8*p.effectiveShearModulus);
 
     return p;
 }

@@ -57,6 +57,23 @@ struct contactGeometry
 };
 
 
+//- The two square roots the normal and tangential parts share
+struct contactScales
+{
+    double sqrtRadiusOverlap = 0;   // sqrt(R* delta)
+    double sqrtMassStiffness = 0;   // sqrt(m* sqrt(R* delta))
+};
+
+
+inline contactScales scalesOf(const contactGeometry& g)
+{
+    contactScales s;
+    s.sqrtRadiusOverlap = std::sqrt(g.effectiveRadius*g.overlap);
+    s.sqrtMassStiffness = std::sqrt(g.effectiveMass*s.sqrtRadiusOverlap);
+    return s;
+}
+
+
 namespace detail
 {
     inline void completeVelocities(contactGeometry& g)
@@ -92,9 +109,10 @@ inline contactGeometry pairGeometry(const body& i, const body& j)
     g.effectiveRadius = i.radius*j.radius/(i.radius + j.radius);
     g.effectiveMass = i.mass*j.mass/(i.mass + j.mass);
     g.minRadius = i.radius < j.radius ? i.radius : j.radius;
-    g.inverseInertiaSum =
-        1.0/(0.4*i.mass*i.radius*i.radius)
-      + 1.0/(0.4*j.mass*j.radius*j.radius);
+    // 1/I_i + 1/I_j with one division
+    const double inertiaI = 0.4*i.mass*i.radius*i.radius;
+    const double inertiaJ = 0.4*j.mass*j.radius*j.radius;
+    g.inverseInertiaSum = (inertiaI + inertiaJ)/(inertiaI*inertiaJ);
 
     return g;
 }

@@ -57,11 +57,12 @@ inline contactForces greenSandContact
         return f;
     }
 
-    f.normalForce = hertzNormal(g, p) + constantCohesion(g, p);
+    const contactScales s = scalesOf(g);
+    f.normalForce = hertzNormal(g, p, s) + constantCohesion(g, p);
     const double normalMag = std::abs(f.normalForce);
 
     const vec3 tangential =
-        mindlinTangential(g, p, normalMag, tangentialHistory, dt);
+        mindlinTangential(g, p, normalMag, tangentialHistory, dt, s);
     const vec3 rolling = constantTorqueRolling(g, p, normalMag, dt);
 
     const vec3 nCrossFt = cross(g.normal, tangential);

@@ -26,18 +26,25 @@ Description
 namespace contactLaw
 {
 
-inline double hertzNormal(const contactGeometry& g, const contactParameters& p)
+inline double hertzNormal
+(
+    const contactGeometry& g,
+    const contactParameters& p,
+    const contactScales& s
+)
 {
-    const double sqrtRDelta = std::sqrt(g.effectiveRadius*g.overlap);
     const double elastic =
-        4.0/3.0*p.effectiveYoungsModulus*sqrtRDelta*g.overlap;
-    const double stiffness = 2*p.effectiveYoungsModulus*sqrtRDelta;
-    const double damping =
-        2*std::sqrt(5.0/6.0)*p.dampingRatio
-       *std::sqrt(stiffness*g.effectiveMass);
+        4.0/3.0*p.effectiveYoungsModulus*s.sqrtRadiusOverlap*g.overlap;
+    const double damping = p.normalDampingFactor*s.sqrtMassStiffness;
 
     const double force = elastic - damping*g.normalSpeed;
     return force > 0 ? force : 0;
+}
+
+
+inline double hertzNormal(const contactGeometry& g, const contactParameters& p)
+{
+    return hertzNormal(g, p, scalesOf(g));
 }
 
 } // End namespace contactLaw

@@ -35,37 +35,54 @@ inline vec3 mindlinTangential
     const contactParameters& p,
     double normalForceMag,
     vec3& history,
-    double dt
+    double dt,
+    const contactScales& s
 )
 {
-    // Keep the stored overlap in the tangent plane as the contact rotates
-    const double oldMag = mag(history);
-    vec3 xi = history - dot(history, g.normal)*g.normal;
-    const double newMag = mag(xi);
-    if (newMag > 0)
+    // The old history rotated into the tangent plane at its old length
+    vec3 xi;
+    const double oldMagSqr = dot(history, history);
+    if (oldMagSqr > 0)
     {
-        xi *= oldMag/newMag;
+        xi = history - dot(history, g.normal)*g.normal;
+        const double newMagSqr = dot(xi, xi);
+        if (newMagSqr > 0)
+        {
+            xi *= std::sqrt(oldMagSqr/newMagSqr);
+        }
     }
     xi += dt*g.tangentialVelocity;
 
-    const double stiffness =
-        8*p.effectiveShearModulus*std::sqrt(g.effectiveRadius*g.overlap);
-    const double damping =
-        2*std::sqrt(5.0/6.0)*p.dampingRatio
-       *std::sqrt(stiffness*g.effectiveMass);
+    const double stiffness = 8*p.effectiveShearModulus*s.sqrtRadiusOverlap;
+    const double damping = p.tangentialDampingFactor*s.sqrtMassStiffness;
 
     vec3 force = -stiffness*xi - damping*g.tangentialVelocity;
 
+    // The square root only when the cap acts
     const double limit = p.staticFriction*normalForceMag;
-    const double forceMag = mag(force);
-    if (forceMag > limit)
+    const double forceMagSqr = dot(force, force);
+    if (forceMagSqr > limit*limit)
     {
+        const double forceMag = std::sqrt(forceMagSqr);
         force *= (forceMag > 0 ? limit/forceMag : 0);
         xi = (stiffness > 0 ? -1.0/stiffness : 0)*force;
     }
 
     history = xi;
     return force;
+}
+
+
+inline vec3 mindlinTangential
+(
+    const contactGeometry& g,
+    const contactParameters& p,
+    double normalForceMag,
+    vec3& history,
+    double dt
+)
+{
+    return mindlinTangential(g, p, normalForceMag, history, dt, scalesOf(g));
 }
 
 } // End namespace contactLaw

@@ -1075,6 +1075,7 @@ void Foam::GreenSandFast<CloudType>::advance
     x_.resize(n); x0_.resize(n); U_.resize(n); L_.resize(n);
     F_.resize(n); T_.resize(n);
     r_.resize(n); m_.resize(n); invI_.resize(n);
+    held_.assign(n, 0);
     identity_.assign(n, -1);
     origProc_.resize(n); origId_.resize(n);
     aCoupled_.resize(n); aNonCoupled_.resize(n); dUTrans_.resize(n);
@@ -1097,6 +1098,12 @@ void Foam::GreenSandFast<CloudType>::advance
         invI_[i] = 1/p.momentOfInertia();
         origProc_[i] = p.origProc();
         origId_[i] = p.origId();
+        if (!p.active())
+        {
+            held_[i] = 1;
+            U_[i] = vec3();
+            L_[i] = vec3();
+        }
 
         if (p.d() > maxInteractionDistance_*(1 + 1e-9))
         {
@@ -1133,6 +1140,21 @@ void Foam::GreenSandFast<CloudType>::advance
         double maxMoveSqr = 0;
         for (label i = 0; i < n; ++i)
         {
+            if (held_[i])
+            {
+                // At rest, but the air still drags on it and loses that
+                // momentum, as on the pairCollision path
+                const vector dU =
+                    integrator.delta
+                    (
+                        vector::zero,
+                        h,
+                        aCoupled_[i] + aNonCoupled_[i],
+                        bCoupled_[i]
+                    );
+                dUTrans_[i] -= massEff_[i]*(dU - aNonCoupled_[i]*h);
+                continue;
+            }
             const double halfKick = 0.5*h/m_[i];
             U_[i] = U_[i] + halfKick*F_[i];
             L_[i] = L_[i] + 0.5*h*T_[i];
@@ -1173,6 +1195,10 @@ void Foam::GreenSandFast<CloudType>::advance
 
         for (label i = 0; i < n; ++i)
         {
+            if (held_[i])
+            {
+                continue;
+            }
             U_[i] = U_[i] + (0.5*h/m_[i])*F_[i];
             L_[i] = L_[i] + 0.5*h*T_[i];
         }

@@ -161,6 +161,11 @@ private:
             std::vector<contactLaw::vec3> x_, x0_, U_, L_, W_, F_, T_, xBuild_;
             std::vector<double> r_, m_, invI_;
 
+            // Parcels held at a vent (inactive): they stay where they are
+            // over the sub-steps, as the tracking leaves them, and other
+            // particles touch them as they would a wall
+            std::vector<char> held_;
+
             // Air's force, frozen over the fluid step
             std::vector<vector> aCoupled_, aNonCoupled_, dUTrans_;
             std::vector<double> bCoupled_, massEff_;
