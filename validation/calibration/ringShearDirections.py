@@ -11,7 +11,10 @@ others at the case's values, and checks:
   the load within 5 %) rises by more than RATIO_GAIN;
 - the servo holds the lid's load: the mean normal stress of stages 2 and 3
   within 5 % of its target, of stage 1 within 25 % (after coming down onto
-  the loose fill the lid overshoots, then the fill compacts under it);
+  the loose fill the lid overshoots, then the fill compacts under it), or
+  within two standard errors of the stage's mean where these are wider
+  (block means; at mu_s,p-p 0.9 stick-slip swings the load by +-20 % and
+  the half-stage mean by 4-6 %, 2026-12-15);
 - the torques of the sand on the tester's four walls (the turning floor and
   side walls, the held lid) balance over each stage to within 5 % of the
   lid's: the sand's angular momentum is steady, and every contact's
@@ -27,7 +30,9 @@ paper's |F_n|), so a cohesive contact that carries little load can hardly
 resist shear: the cohesion holds contacts together but weakens their
 friction. The slump test checks cohesion.
 """
+import math
 import os
+import statistics
 
 import directions as D
 import verification as V
@@ -38,6 +43,7 @@ WALLS = ('floor', 'inner', 'outer', 'lid')
 
 RATIO_GAIN = 0.05       # tau/sigma of stages 2-3, mu_s,p-p 0.1 -> 0.9
 LOAD_TOL = (0.25, 0.05, 0.05)
+BLOCKS = 5              # blocks of a stage's window for the load's error
 TORQUE_TOL = 0.05
 
 DIRECTIONS = [
@@ -62,12 +68,30 @@ def stage_means(folder, column, t0, t1):
     return means
 
 
+def lid_load_error(folder, t0, t1):
+    """Standard error of the lid load's mean over t0 < t <= t1, from the
+    means of BLOCKS consecutive blocks (the load's fluctuations are
+    correlated over tens of milliseconds)."""
+    rows = [r for r in D.data_lines(os.path.join(folder,
+                                                  OUT + 'tester/0/lid.dat'))
+            if t0 < r[0] <= t1 + 1e-9]
+    n = len(rows)
+    means = [sum(r[5] for r in rows[b*n//BLOCKS:(b + 1)*n//BLOCKS])
+             / len(rows[b*n//BLOCKS:(b + 1)*n//BLOCKS])
+             for b in range(BLOCKS)]
+    return statistics.stdev(means)/math.sqrt(BLOCKS)
+
+
 def check_tester(folder, label):
     for k, (t0, t1, sigma, tau) in enumerate(stages(folder)):
         load = stage_means(folder, 5, t0, t1)
         target = stage_means(folder, 6, t0, t1)['lid']
+        # Within its tolerance or two standard errors of the stage's mean
+        # load, whichever is wider: at mu_s,p-p 0.9 the sand sticks and
+        # slips under the lid, whose load swings by +-20 % over a stage
+        se = lid_load_error(folder, t0, t1)
         V.check('%s stage %d lid load [N]' % (label, k + 1), load['lid'],
-                target, LOAD_TOL[k])
+                target, max(LOAD_TOL[k], 2*se/target))
         # Torques about +y: the lid's axis is its normal, -y
         torque = stage_means(folder, 7, t0, t1)
         lid = -torque['lid']

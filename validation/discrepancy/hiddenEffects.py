@@ -9,7 +9,8 @@ noise of each observable's stated uncertainty), runs the workflow on them
 
   rollingResistance  calibration study, hidden mu_r,p-p = 0.3: names
                      rollingParticleParticle, chi-square down by >= 70 %,
-                     mu_r,p-p recovered within its fitted uncertainty or 20 %
+                     mu_r,p-p recovered within twice its fitted
+                     uncertainty or 20 %
   cohesion           calibration study, hidden W = 0.5 J/m^2: the same for
                      cohesion
   rollingWall        plain Hertz-Mindlin study, hidden mu_r,p-w = 0.2: the
@@ -157,13 +158,15 @@ def hidden_effect_test(name):
             failures.append('no fitted %s in the result' % key)
         else:
             v, s = float(v), float(s)
-            tol = max(s, 0.2*truth)
+            # Two fitted standard uncertainties (95 % for a Gaussian
+            # estimate: within one, a sound fit fails one time in three)
+            tol = max(2*s, 0.2*truth)
             print('  %s: fitted %.4g +- %.2g, hidden %.4g (off by %.0f %%; '
                   'allowed %.3g)' % (key, v, s, truth,
                                      100*abs(v - truth)/truth, tol))
             if abs(v - truth) > tol:
                 failures.append('%s = %.4g, hidden %.4g: off by more than '
-                                'its uncertainty %.2g and 20 %%'
+                                'twice its uncertainty %.2g and 20 %%'
                                 % (key, v, truth, s))
     print('  report: %s' % os.path.join(out, 'report.md'))
     if failures:
