@@ -15,7 +15,9 @@ checks
   standard deviation of a shot pooled over all the groups of repeated
   shots). Measured 2026-12-15 at this size over 8 shots a setting:
   +3.1 g on 13.8 g, a shot scattering by about 1 g, so the check fails by
-  chance in about 1.4 % of runs (simulated);
+  chance in about 1.4 % of runs (simulated). In CI of 54fcf7d (the
+  current kernel and air settings): +2.08 g on 15.41 g, 3.0 standard
+  errors, a shot scattering by 0.97 g;
 - no vent effect DEM-only: without the air the setting does not enter the
   model, so the same difference, over two shots a setting, lies within 3.5
   standard errors (a false alarm in about 0.8 % of runs);
@@ -28,8 +30,9 @@ sums the contacts of particles sharing a cell in memory-address order, so a
 change of the heap layout (another folder, a longer openGroups list)
 changes the last bits, which the granular flow amplifies into another,
 statistically equivalent shot (README of run/disamatic). The upper pocket's
-masses are printed, not asserted: it fills beside the jet, and its vents
-show no effect beyond that scatter (README of run/disamatic).
+masses are printed, not asserted: it fills beside the jet, and opening
+its vents changes it by +0.13 g (standard error 0.49 g) over 12 shots a
+setting, no effect (README of run/disamatic).
 """
 import math
 import os
