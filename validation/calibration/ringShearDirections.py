@@ -57,13 +57,18 @@ def stages(folder):
     return [row[1:5] for row in D.data_lines(os.path.join(folder, LOCUS))]
 
 
+def stage_rows(folder, wall, t0, t1):
+    """Rows of a wall's file over t0 < t <= t1."""
+    return [r for r in D.data_lines(
+        os.path.join(folder, OUT + 'tester/0/%s.dat' % wall))
+        if t0 < r[0] <= t1 + 1e-9]
+
+
 def stage_means(folder, column, t0, t1):
     """Mean of a column of each wall's file over t0 < t <= t1."""
     means = {}
     for wall in WALLS:
-        rows = [r for r in D.data_lines(
-            os.path.join(folder, OUT + 'tester/0/%s.dat' % wall))
-            if t0 < r[0] <= t1 + 1e-9]
+        rows = stage_rows(folder, wall, t0, t1)
         means[wall] = sum(r[column] for r in rows)/len(rows)
     return means
 
@@ -72,13 +77,10 @@ def lid_load_error(folder, t0, t1):
     """Standard error of the lid load's mean over t0 < t <= t1, from the
     means of BLOCKS consecutive blocks (the load's fluctuations are
     correlated over tens of milliseconds)."""
-    rows = [r for r in D.data_lines(os.path.join(folder,
-                                                  OUT + 'tester/0/lid.dat'))
-            if t0 < r[0] <= t1 + 1e-9]
+    rows = stage_rows(folder, 'lid', t0, t1)
     n = len(rows)
-    means = [sum(r[5] for r in rows[b*n//BLOCKS:(b + 1)*n//BLOCKS])
-             / len(rows[b*n//BLOCKS:(b + 1)*n//BLOCKS])
-             for b in range(BLOCKS)]
+    blocks = [rows[b*n//BLOCKS:(b + 1)*n//BLOCKS] for b in range(BLOCKS)]
+    means = [sum(r[5] for r in block)/len(block) for block in blocks]
     return statistics.stdev(means)/math.sqrt(BLOCKS)
 
 
