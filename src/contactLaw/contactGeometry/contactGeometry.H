@@ -85,7 +85,38 @@ namespace detail
 
 
 //- Geometry of the contact between two particles
-inline contactGeometry pairGeometry(const body& i, const body& j)
+//- What a pair's geometry takes from the two bodies' sizes and masses
+//  alone: fixed for a listed pair, so that an engine may keep it with the
+//  pair instead of dividing anew at every sub-step
+struct pairConstants
+{
+    double effectiveRadius = 0;   // R*
+    double effectiveMass = 0;     // m*
+    double minRadius = 0;         // R_min
+    double inverseInertiaSum = 0; // 1/I_i + 1/I_j
+};
+
+
+inline pairConstants pairConstantsOf(const body& i, const body& j)
+{
+    pairConstants c;
+    c.effectiveRadius = i.radius*j.radius/(i.radius + j.radius);
+    c.effectiveMass = i.mass*j.mass/(i.mass + j.mass);
+    c.minRadius = i.radius < j.radius ? i.radius : j.radius;
+    const double inertiaI = 0.4*i.mass*i.radius*i.radius;
+    const double inertiaJ = 0.4*j.mass*j.radius*j.radius;
+    c.inverseInertiaSum = (inertiaI + inertiaJ)/(inertiaI*inertiaJ);
+    return c;
+}
+
+
+//- A pair's geometry with its constants (pairConstantsOf(i, j))
+inline contactGeometry pairGeometry
+(
+    const body& i,
+    const body& j,
+    const pairConstants& c
+)
 {
     contactGeometry g;
 
@@ -106,19 +137,21 @@ inline contactGeometry pairGeometry(const body& i, const body& j)
       - cross(i.radius*i.omega + j.radius*j.omega, g.normal);
     detail::completeVelocities(g);
     g.relativeSpin = i.omega - j.omega;
-    g.effectiveRadius = i.radius*j.radius/(i.radius + j.radius);
-    g.effectiveMass = i.mass*j.mass/(i.mass + j.mass);
-    g.minRadius = i.radius < j.radius ? i.radius : j.radius;
-    // 1/I_i + 1/I_j with one division
-    const double inertiaI = 0.4*i.mass*i.radius*i.radius;
-    const double inertiaJ = 0.4*j.mass*j.radius*j.radius;
-    g.inverseInertiaSum = (inertiaI + inertiaJ)/(inertiaI*inertiaJ);
+    g.effectiveRadius = c.effectiveRadius;
+    g.effectiveMass = c.effectiveMass;
+    g.minRadius = c.minRadius;
+    g.inverseInertiaSum = c.inverseInertiaSum;
 
     return g;
 }
 
 
-//- Geometry of the contact between a particle and a wall site
+inline contactGeometry pairGeometry(const body& i, const body& j)
+{
+    return pairGeometry(i, j, pairConstantsOf(i, j));
+}
+
+
 inline contactGeometry wallGeometry
 (
     const body& i,

@@ -40,8 +40,8 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     wallBinsY_(0),
     wallBinsZ_(0),
     wallBinsBuilt_(false),
-    emptyFaces_(),
     nReal_(0),
+    listBuilt_(false),
     rebuilds_(0),
     steps_(0)
 {
@@ -558,7 +558,10 @@ void Foam::GreenSandFast<CloudType>::moveGhosts()
 
 
 template<class CloudType>
-void Foam::GreenSandFast<CloudType>::buildNeighbours(const bool fromRecords)
+void Foam::GreenSandFast<CloudType>::buildNeighbours
+(
+    const historySource source
+)
 {
     using contactLaw::vec3;
 
@@ -575,6 +578,23 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours(const bool fromRecords)
         reduce(rMax, maxOp<double>());
     }
     const std::vector<int64_t> oldIdentity(identity_);
+
+    // The last fluid step's particles by (origProc, origId): the real ones'
+    // rows of the list not yet rebuilt
+    auto key = [](const label proc, const label id)
+    {
+        return (uint64_t(uint32_t(proc)) << 32) | uint32_t(id);
+    };
+    std::unordered_map<uint64_t, label> lastRow;
+    if (source == historySource::lastStep)
+    {
+        const label nLast = label(nbrStart_.size()) - 1;
+        lastRow.reserve(nLast);
+        for (label i = 0; i < nLast; ++i)
+        {
+            lastRow[key(lastOrigProc_[i], lastOrigId_[i])] = i;
+        }
+    }
     buildGhosts(2*rMax + skin_);
     exchangeHalo(2*rMax + skin_);
     const label n = label(x_.size());
@@ -674,7 +694,7 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours(const bool fromRecords)
 
         // Carry the histories over: the rows are short, the search is per
         // rebuild, not per pair and sub-step
-        if (fromRecords)
+        if (source == historySource::records)
         {
             const auto& records = parcels_[i]->collisionRecords().pairRecords();
             if (records.size())
@@ -697,7 +717,7 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours(const bool fromRecords)
                 }
             }
         }
-        else
+        else if (source == historySource::subStep)
         {
             for (label k = start[i]; k < start[i + 1]; ++k)
             {
@@ -711,21 +731,88 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours(const bool fromRecords)
                 }
             }
         }
+        else
+        {
+            // The pair was listed from either end (a particle that came in
+            // from another processor is numbered after those already here;
+            // an image goes by its particle's origProc and origId)
+            auto lastHistory = [&](const label a, const label b, vec3& h)
+            {
+                const auto iter = lastRow.find(key(origProc_[a], origId_[a]));
+                if (iter == lastRow.end()) return false;
+                const label row = iter->second;
+                for (label q = nbrStart_[row]; q < nbrStart_[row + 1]; ++q)
+                {
+                    const label other = nbr_[q];
+                    if
+                    (
+                        lastOrigId_[other] == origId_[b]
+                     && lastOrigProc_[other] == origProc_[b]
+                    )
+                    {
+                        h = history_[q];
+                        return true;
+                    }
+                }
+                return false;
+            };
+            for (label k = start[i]; k < start[i + 1]; ++k)
+            {
+                const label j = nbr[k];
+                vec3 h;
+                if (lastHistory(i, j, h))
+                {
+                    history[k] = h;
+                }
+                else if (lastHistory(j, i, h))
+                {
+                    history[k] = -h;
+                }
+            }
+        }
     }
 
     nbrStart_.swap(start);
     nbr_.swap(nbr);
     history_.swap(history);
 
+    // The same expressions as pairGeometry's own, once a rebuild
+    auto massBody = [&](const label i)
+    {
+        contactLaw::body b;
+        b.radius = r_[i];
+        b.mass = m_[i];
+        return b;
+    };
+    pairConstants_.resize(nbr_.size());
+    for (label i = 0; i < nReal_; ++i)
+    {
+        const contactLaw::body bi = massBody(i);
+        for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
+        {
+            pairConstants_[k] =
+                contactLaw::pairConstantsOf(bi, massBody(nbr_[k]));
+        }
+    }
+
     xBuild_.assign(x_.begin(), x_.begin() + nReal_);
+    wallCandidateStart_.assign(nReal_ + 1, 0);
+    wallCandidates_.clear();
     for (label i = 0; i < nReal_; ++i)
     {
         const label bin = wallBin(toFoam(x_[i]));
-        const auto iter = wallBinFaces_.find(bin);
-        wallCandidates_[i] =
-            (bin < 0 || iter == wallBinFaces_.end())
-          ? &emptyFaces_
-          : &iter->second;
+        const auto iter =
+            bin < 0 ? wallBinFaces_.end() : wallBinFaces_.find(bin);
+        if (iter != wallBinFaces_.end())
+        {
+            wallCandidates_.insert
+            (
+                wallCandidates_.end(),
+                iter->second.begin(),
+                iter->second.end()
+            );
+        }
+        wallCandidateStart_[i + 1] = label(wallCandidates_.size());
     }
 
     ++rebuilds_;
@@ -792,7 +879,7 @@ void Foam::GreenSandFast<CloudType>::contactForces
             }
 
             const contactLaw::contactGeometry g =
-                contactLaw::pairGeometry(bi, bodyOf(j));
+                contactLaw::pairGeometry(bi, bodyOf(j), pairConstants_[k]);
             const contactLaw::contactForces f =
                 contactLaw::greenSandContact(g, params, history_[k], h);
 
@@ -833,8 +920,9 @@ void Foam::GreenSandFast<CloudType>::contactForces
 
     for (label i = 0; i < n; ++i)
     {
-        const labelList& candidates = *wallCandidates_[i];
-        if (candidates.empty() && !analytic)
+        const label w0 = wallCandidateStart_[i];
+        const label w1 = wallCandidateStart_[i + 1];
+        if (w0 == w1 && !analytic)
         {
             if (!last && wallTouched_[i] >= s - 1)
             {
@@ -851,8 +939,9 @@ void Foam::GreenSandFast<CloudType>::contactForces
         otherPoints.clear(); otherU.clear(); otherDistances.clear();
         sharpPoints.clear(); sharpU.clear(); sharpExclusion.clear();
 
-        for (const label w : candidates)
+        for (label q = w0; q < w1; ++q)
         {
+            const label w = wallCandidates_[q];
             // Apart from the face's plane by a radius: no contact
             const vector& normal = wallNormal_[w];
             const scalar height = (pos - wallCentre_[w]) & normal;
@@ -972,10 +1061,10 @@ void Foam::GreenSandFast<CloudType>::contactForces
 
 
 template<class CloudType>
-void Foam::GreenSandFast<CloudType>::writeRecords()
+void Foam::GreenSandFast<CloudType>::writeRecords(const bool pairHistories)
 {
     const label n = nReal_;
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; pairHistories && i < n; ++i)
     {
         parcelType& pi = *parcels_[i];
         for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
@@ -1048,6 +1137,7 @@ void Foam::GreenSandFast<CloudType>::advance
     const scalar deltaT = time.deltaTValue();
     const label nSub = nSubCycles();
     const scalar h = deltaT/nSub;
+    const bool writing = time.writeTime();
 
     if (!wallBinsBuilt_)
     {
@@ -1071,16 +1161,34 @@ void Foam::GreenSandFast<CloudType>::advance
         parcels_.push_back(&p);
     }
     const label n = label(parcels_.size());
+
+    // The last step's list holds for the same particles in the same order
+    // (its images and their entries stay; the drift check below rebuilds
+    // it when one has moved half the skin since it was built)
+    bool sameParticles = listBuilt_ && n == nReal_;
+    for (label i = 0; sameParticles && i < n; ++i)
+    {
+        sameParticles =
+            parcels_[i]->origId() == origId_[i]
+         && parcels_[i]->origProc() == origProc_[i];
+    }
+    if (Pstream::parRun())
+    {
+        // The lent images are one list for all
+        reduce(sameParticles, andOp<bool>());
+    }
+    if (!sameParticles)
+    {
+        lastOrigProc_.swap(origProc_);
+        lastOrigId_.swap(origId_);
+        resizeEntries(n);
+        identity_.assign(n, -1);
+    }
     nReal_ = n;
-    x_.resize(n); x0_.resize(n); U_.resize(n); L_.resize(n);
-    F_.resize(n); T_.resize(n);
-    r_.resize(n); m_.resize(n); invI_.resize(n);
+    x0_.resize(n);
     held_.assign(n, 0);
-    identity_.assign(n, -1);
-    origProc_.resize(n); origId_.resize(n);
     aCoupled_.resize(n); aNonCoupled_.resize(n); dUTrans_.resize(n);
     bCoupled_.resize(n); massEff_.resize(n);
-    wallCandidates_.resize(n);
     wallTouched_.assign(n, 0);
 
     const auto& forces = cloud.forces();
@@ -1128,8 +1236,15 @@ void Foam::GreenSandFast<CloudType>::advance
         dUTrans_[i] = Zero;
     }
 
-    buildNeighbours(true);
     const label rebuilds0 = rebuilds_;
+    if (!sameParticles)
+    {
+        buildNeighbours
+        (
+            listBuilt_ ? historySource::lastStep : historySource::records
+        );
+        listBuilt_ = true;
+    }
 
     // The sub-steps, on the arrays
     const auto& integrator = cloud.UIntegrator();
@@ -1183,7 +1298,7 @@ void Foam::GreenSandFast<CloudType>::advance
         }
         if (maxMoveSqr > halfSkinSqr)
         {
-            buildNeighbours(false);
+            buildNeighbours(historySource::subStep);
         }
         else
         {
@@ -1219,12 +1334,12 @@ void Foam::GreenSandFast<CloudType>::advance
         subStep(1);
     }
 
-    writeRecords();
+    // The pair histories go to the records for the fields written this
+    // step; in between they live in the list
+    writeRecords(writing);
 
     // Scatter; the air's momentum into the cell of the start of the step
     const bool coupled = cloud.solution().coupled();
-    std::unordered_map<uint64_t, vector> velocity;
-    velocity.reserve(n);
     for (label i = 0; i < n; ++i)
     {
         parcelType& p = *parcels_[i];
@@ -1242,8 +1357,6 @@ void Foam::GreenSandFast<CloudType>::advance
         // Tracked once, at the velocity that lands it where the arrays have
         // it; its own velocity is given back after
         p.U() = toFoam((1.0/deltaT)*(x_[i] - x0_[i]));
-        velocity[(uint64_t(uint32_t(p.origProc())) << 32)
-            | uint32_t(p.origId())] = toFoam(U_[i]);
     }
 
     // Track with the air's forces off: they are in the velocity already
@@ -1256,26 +1369,58 @@ void Foam::GreenSandFast<CloudType>::advance
         cloud.forces().transfer(saved);
     }
 
-    // Its own velocity back to each parcel; one that has changed processor
-    // finds it in what the others could not give back
-    std::unordered_map<uint64_t, bool> given;
-    DynamicList<label> arrived;
-    label parceli = 0;
+    // Its own velocity back to each parcel. Those still here come in the
+    // order they were gathered (Cloud::move deletes in place and appends
+    // the arrivals), so a walk finds them; should the order ever differ,
+    // a search by (origProc, origId) does. One that has changed processor
+    // finds its velocity in what the others could not give back
+    auto key = [](const label proc, const label id)
+    {
+        return (uint64_t(uint32_t(proc)) << 32) | uint32_t(id);
+    };
+    std::vector<char> given(n, 0);
+    std::unordered_map<uint64_t, label> byKey;
+    DynamicList<parcelType*> arrived;
+    label next = 0;
     for (parcelType& p : cloud)
     {
-        const uint64_t key =
-            (uint64_t(uint32_t(p.origProc())) << 32) | uint32_t(p.origId());
-        const auto iter = velocity.find(key);
-        if (iter != velocity.end())
+        while (next < n && parcels_[next] != &p)
         {
-            p.U() = iter->second;
-            given[key] = true;
+            ++next;
+        }
+        label i = -1;
+        if
+        (
+            next < n
+         && origId_[next] == p.origId() && origProc_[next] == p.origProc()
+        )
+        {
+            i = next++;
         }
         else
         {
-            arrived.append(parceli);
+            if (byKey.empty())
+            {
+                for (label q = 0; q < n; ++q)
+                {
+                    byKey[key(origProc_[q], origId_[q])] = q;
+                }
+            }
+            const auto iter = byKey.find(key(p.origProc(), p.origId()));
+            if (iter != byKey.end() && !given[iter->second])
+            {
+                i = iter->second;
+            }
         }
-        ++parceli;
+        if (i >= 0)
+        {
+            p.U() = toFoam(U_[i]);
+            given[i] = 1;
+        }
+        else
+        {
+            arrived.append(&p);
+        }
     }
     if (Pstream::parRun())
     {
@@ -1283,13 +1428,13 @@ void Foam::GreenSandFast<CloudType>::advance
         List<vectorField> velocities(Pstream::nProcs());
         DynamicList<label> ownKeys;
         DynamicList<vector> ownU;
-        for (const auto& kv : velocity)
+        for (label i = 0; i < n; ++i)
         {
-            if (!given.count(kv.first))
+            if (!given[i])
             {
-                ownKeys.append(label(kv.first >> 32));
-                ownKeys.append(label(kv.first & 0xffffffff));
-                ownU.append(kv.second);
+                ownKeys.append(origProc_[i]);
+                ownKeys.append(origId_[i]);
+                ownU.append(toFoam(U_[i]));
             }
         }
         keys[Pstream::myProcNo()] = ownKeys;
@@ -1304,29 +1449,17 @@ void Foam::GreenSandFast<CloudType>::advance
         {
             for (label q = 0; q < velocities[proc].size(); ++q)
             {
-                left[(uint64_t(uint32_t(keys[proc][2*q])) << 32)
-                    | uint32_t(keys[proc][2*q + 1])] = velocities[proc][q];
+                left[key(keys[proc][2*q], keys[proc][2*q + 1])] =
+                    velocities[proc][q];
             }
         }
-        label parcelj = 0;
-        label next = 0;
-        for (parcelType& p : cloud)
+        for (parcelType* pPtr : arrived)
         {
-            if (next < arrived.size() && arrived[next] == parcelj)
+            const auto iter = left.find(key(pPtr->origProc(), pPtr->origId()));
+            if (iter != left.end())
             {
-                ++next;
-                const auto iter =
-                    left.find
-                    (
-                        (uint64_t(uint32_t(p.origProc())) << 32)
-                      | uint32_t(p.origId())
-                    );
-                if (iter != left.end())
-                {
-                    p.U() = iter->second;
-                }
+                pPtr->U() = iter->second;
             }
-            ++parcelj;
         }
     }
 
@@ -1343,7 +1476,7 @@ void Foam::GreenSandFast<CloudType>::advance
         << returnReduce(n, sumOp<label>()) << " particles, "
         << returnReduce(label(nbr_.size()), sumOp<label>())
         << " listed pairs, " << rebuilds_ - rebuilds0 << " list rebuilds"
-        << endl;
+        << (sameParticles ? " (list kept from the last step)" : "") << endl;
 }
 
 

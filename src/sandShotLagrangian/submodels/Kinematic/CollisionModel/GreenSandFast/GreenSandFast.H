@@ -32,9 +32,13 @@ Description
         also touches the walls given by formula (analyticWalls);
       - the parcels are tracked once through the mesh to their new
         positions (patch interactions, vents and processor transfers as
-        before), and the pair histories are written back to the parcels'
-        collision records, so results restart and the two engines share
-        files.
+        before).
+    The neighbour list, its pair histories and constants outlive the fluid
+    step while the same particles come back in the same order and none has
+    moved half the skin (a rebuild after an injection or an escape takes
+    the histories from the old list by origProc and origId). The histories
+    go to the parcels' collision records at each write time, so results
+    restart from any written time and the two engines share files.
     The momentum given to the air is summed over the sub-steps into the
     parcel's cell at the start of the fluid step.
 
@@ -91,6 +95,14 @@ public:
 
     typedef typename CloudType::parcelType parcelType;
 
+    //- Where a rebuilt neighbour list takes its pairs' histories from
+    enum class historySource
+    {
+        records,    // the parcels' collision records (first step, restart)
+        subStep,    // the list of this fluid step (entries by identity)
+        lastStep    // the list of the last fluid step (by origProc, origId)
+    };
+
 
 private:
 
@@ -139,7 +151,6 @@ private:
             std::vector<std::vector<label>> haloSent_;
             std::vector<label> haloStart_, haloSize_;
             bool wallBinsBuilt_;
-            const labelList emptyFaces_;
 
 
         // Periodic images: for each translational cyclic patch its plane
@@ -171,14 +182,29 @@ private:
             std::vector<double> bCoupled_, massEff_;
 
             // Verlet half list (j > i) with each pair's tangential history
+            // and its constants (effective radius, mass, inertia)
             std::vector<label> nbrStart_, nbr_;
             std::vector<contactLaw::vec3> history_;
+            std::vector<contactLaw::pairConstants> pairConstants_;
 
-            // Candidate wall faces of each particle at the last rebuild
-            std::vector<const labelList*> wallCandidates_;
+            // Candidate wall faces of each particle at the last rebuild,
+            // copied out of the bins into one array (the bins' lists sit
+            // in the hash map's nodes, a cache miss per particle and
+            // sub-step)
+            std::vector<label> wallCandidateStart_, wallCandidates_;
 
             // Last sub-step each particle's wall records were touched
             std::vector<label> wallTouched_;
+
+
+        // The list of the last fluid step: it is kept while the same
+        // particles come back in the same order (no injection, no escape,
+        // no processor change) and none has moved half the skin since it
+        // was built; the pair histories then stay in it, and go to the
+        // parcels' collision records only at a write time (restart)
+
+            bool listBuilt_;
+            std::vector<label> lastOrigProc_, lastOrigId_;
 
 
         // Statistics
@@ -227,9 +253,8 @@ private:
         //- Linear index of the wall bin of a point (-1 outside)
         label wallBin(const point& x) const;
 
-        //- Rebuild the neighbour list, carrying the histories over; from
-        //  the parcels' records when fromRecords
-        void buildNeighbours(const bool fromRecords);
+        //- Rebuild the neighbour list, carrying the histories over
+        void buildNeighbours(const historySource source);
 
         //- Contact forces of one sub-step at time t, sub-step h
         //  (sub-steps counted from 1; the last leaves the records to
@@ -242,9 +267,9 @@ private:
             const bool last
         );
 
-        //- Write the pair histories to the parcels' records and refresh
-        //  all records as a pairCollision step does
-        void writeRecords();
+        //- Write the pair histories to the parcels' records (write times
+        //  only), and refresh all records as a pairCollision step does
+        void writeRecords(const bool pairHistories);
 
 
 public:
