@@ -84,7 +84,6 @@ namespace detail
 }
 
 
-//- Geometry of the contact between two particles
 //- What a pair's geometry takes from the two bodies' sizes and masses
 //  alone: fixed for a listed pair, so that an engine may keep it with the
 //  pair instead of dividing anew at every sub-step
@@ -103,6 +102,7 @@ inline pairConstants pairConstantsOf(const body& i, const body& j)
     c.effectiveRadius = i.radius*j.radius/(i.radius + j.radius);
     c.effectiveMass = i.mass*j.mass/(i.mass + j.mass);
     c.minRadius = i.radius < j.radius ? i.radius : j.radius;
+    // 1/I_i + 1/I_j with one division
     const double inertiaI = 0.4*i.mass*i.radius*i.radius;
     const double inertiaJ = 0.4*j.mass*j.radius*j.radius;
     c.inverseInertiaSum = (inertiaI + inertiaJ)/(inertiaI*inertiaJ);
@@ -146,12 +146,14 @@ inline contactGeometry pairGeometry
 }
 
 
+//- Geometry of the contact between two particles
 inline contactGeometry pairGeometry(const body& i, const body& j)
 {
     return pairGeometry(i, j, pairConstantsOf(i, j));
 }
 
 
+//- Geometry of the contact between a particle and a wall site
 inline contactGeometry wallGeometry
 (
     const body& i,
