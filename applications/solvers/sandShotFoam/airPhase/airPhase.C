@@ -78,7 +78,7 @@ Foam::tmp<Foam::volScalarField> Foam::airPhase::theta
         // Solver controls: fvSolution's "theta" entry if given
         dictionary controls;
         controls.add("solver", "PCG");
-        controls.add("preconditioner", "DIC");
+        controls.add("preconditioner", "FDIC");
         controls.add("tolerance", 1e-10);
         controls.add("relTol", 0.0);
         const dictionary solvers

@@ -581,10 +581,6 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
 
     // The last fluid step's particles by (origProc, origId): the real ones'
     // rows of the list not yet rebuilt
-    auto key = [](const label proc, const label id)
-    {
-        return (uint64_t(uint32_t(proc)) << 32) | uint32_t(id);
-    };
     std::unordered_map<uint64_t, label> lastRow;
     if (source == historySource::lastStep)
     {
@@ -592,7 +588,7 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
         lastRow.reserve(nLast);
         for (label i = 0; i < nLast; ++i)
         {
-            lastRow[key(lastOrigProc_[i], lastOrigId_[i])] = i;
+            lastRow[identityKey(lastOrigProc_[i], lastOrigId_[i])] = i;
         }
     }
     buildGhosts(2*rMax + skin_);
@@ -738,7 +734,7 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
             // an image goes by its particle's origProc and origId)
             auto lastHistory = [&](const label a, const label b, vec3& h)
             {
-                const auto iter = lastRow.find(key(origProc_[a], origId_[a]));
+                const auto iter = lastRow.find(identityKey(origProc_[a], origId_[a]));
                 if (iter == lastRow.end()) return false;
                 const label row = iter->second;
                 for (label q = nbrStart_[row]; q < nbrStart_[row + 1]; ++q)
@@ -1374,10 +1370,6 @@ void Foam::GreenSandFast<CloudType>::advance
     // the arrivals), so a walk finds them; should the order ever differ,
     // a search by (origProc, origId) does. One that has changed processor
     // finds its velocity in what the others could not give back
-    auto key = [](const label proc, const label id)
-    {
-        return (uint64_t(uint32_t(proc)) << 32) | uint32_t(id);
-    };
     std::vector<char> given(n, 0);
     std::unordered_map<uint64_t, label> byKey;
     DynamicList<parcelType*> arrived;
@@ -1403,10 +1395,10 @@ void Foam::GreenSandFast<CloudType>::advance
             {
                 for (label q = 0; q < n; ++q)
                 {
-                    byKey[key(origProc_[q], origId_[q])] = q;
+                    byKey[identityKey(origProc_[q], origId_[q])] = q;
                 }
             }
-            const auto iter = byKey.find(key(p.origProc(), p.origId()));
+            const auto iter = byKey.find(identityKey(p.origProc(), p.origId()));
             if (iter != byKey.end() && !given[iter->second])
             {
                 i = iter->second;
@@ -1449,13 +1441,13 @@ void Foam::GreenSandFast<CloudType>::advance
         {
             for (label q = 0; q < velocities[proc].size(); ++q)
             {
-                left[key(keys[proc][2*q], keys[proc][2*q + 1])] =
+                left[identityKey(keys[proc][2*q], keys[proc][2*q + 1])] =
                     velocities[proc][q];
             }
         }
         for (parcelType* pPtr : arrived)
         {
-            const auto iter = left.find(key(pPtr->origProc(), pPtr->origId()));
+            const auto iter = left.find(identityKey(pPtr->origProc(), pPtr->origId()));
             if (iter != left.end())
             {
                 pPtr->U() = iter->second;

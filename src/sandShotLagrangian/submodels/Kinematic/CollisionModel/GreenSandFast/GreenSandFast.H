@@ -78,6 +78,7 @@ SourceFiles
 #include "GreenSandWall.H"
 #include "contactGeometry.H"
 
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
@@ -214,6 +215,13 @@ private:
 
 
     // Private Member Functions
+
+        //- One number for a particle's (origProc, origId): the key by
+        //  which histories and velocities find their particle again
+        static uint64_t identityKey(const label proc, const label id)
+        {
+            return (uint64_t(uint32_t(proc)) << 32) | uint32_t(id);
+        }
 
         //- Bin the wall faces (once)
         void buildWallBins();
