@@ -42,7 +42,9 @@ endforeach()
 add_executable(greenSandContactTest unit/greenSandContactTest.C)
 # .C is OpenFOAM's C++ extension; say so rather than rely on the default list
 set_source_files_properties(unit/greenSandContactTest.C PROPERTIES LANGUAGE CXX)
-target_compile_options(greenSandContactTest PRIVATE -Wall -Wextra)
+# -fno-math-errno as the particle library: the batch kernel's square
+# roots then vectorise (no errno branch)
+target_compile_options(greenSandContactTest PRIVATE -Wall -Wextra -fno-math-errno)
 target_link_libraries(greenSandContactTest PRIVATE ${gtestMain})
 
 # One ctest test per TEST, named unit.<Suite>.<Name>

@@ -840,6 +840,89 @@ void Foam::GreenSandFast<CloudType>::contactForces
         W_[i] = invI_[i]*L_[i];
     }
 
+    // Particle-particle: the touching pairs of the list gathered a block at
+    // a time, the law on the block side by side (greenSandContactBatch),
+    // then the forces summed into the particles in the list's order, so
+    // each particle's sum is the one a pair-by-pair loop makes
+    contactLaw::contactBatch<contactBatchSize> batch;
+    label pairOf[contactBatchSize];
+    label firstOf[contactBatchSize];
+    int m = 0;
+
+    auto flush = [&]()
+    {
+        contactLaw::greenSandContactBatch(batch, params, h, m);
+        for (int c = 0; c < m; ++c)
+        {
+            const label k = pairOf[c];
+            const label i = firstOf[c];
+            const label j = nbr_[k];
+            history_[k] = vec3(batch.hx[c], batch.hy[c], batch.hz[c]);
+            const vec3 force(batch.fx[c], batch.fy[c], batch.fz[c]);
+            F_[i] = F_[i] + force;
+            T_[i] = T_[i] + vec3(batch.tix[c], batch.tiy[c], batch.tiz[c]);
+            if (j < n)
+            {
+                // An image's own particle gets its share from its own pair
+                F_[j] = F_[j] - force;
+                T_[j] = T_[j] + vec3(batch.tjx[c], batch.tjy[c], batch.tjz[c]);
+            }
+        }
+        m = 0;
+    };
+
+    for (label i = 0; i < n; ++i)
+    {
+        const label k0 = nbrStart_[i];
+        const label k1 = nbrStart_[i + 1];
+        if (k0 == k1)
+        {
+            continue;
+        }
+        const vec3 xi = x_[i];
+        const vec3 Ui = U_[i];
+        const vec3 Wi = W_[i];
+        const double ri = r_[i];
+        for (label k = k0; k < k1; ++k)
+        {
+            const label j = nbr_[k];
+            const vec3 d = xi - x_[j];
+            const double touch = ri + r_[j];
+            const double dSqr = dot(d, d);
+            if (dSqr >= touch*touch || dSqr <= 0)
+            {
+                history_[k] = vec3();
+                continue;
+            }
+
+            const vec3 v = Ui - U_[j];
+            const vec3& Wj = W_[j];
+            const contactLaw::pairConstants& c = pairConstants_[k];
+            batch.rx[m] = d.x; batch.ry[m] = d.y; batch.rz[m] = d.z;
+            batch.vx[m] = v.x; batch.vy[m] = v.y; batch.vz[m] = v.z;
+            batch.wix[m] = Wi.x; batch.wiy[m] = Wi.y; batch.wiz[m] = Wi.z;
+            batch.wjx[m] = Wj.x; batch.wjy[m] = Wj.y; batch.wjz[m] = Wj.z;
+            batch.radiusI[m] = ri;
+            batch.radiusJ[m] = r_[j];
+            batch.effectiveRadius[m] = c.effectiveRadius;
+            batch.effectiveMass[m] = c.effectiveMass;
+            batch.minRadius[m] = c.minRadius;
+            batch.inverseInertiaSum[m] = c.inverseInertiaSum;
+            const vec3& hk = history_[k];
+            batch.hx[m] = hk.x; batch.hy[m] = hk.y; batch.hz[m] = hk.z;
+            pairOf[m] = k;
+            firstOf[m] = i;
+            if (++m == contactBatchSize)
+            {
+                flush();
+            }
+        }
+    }
+    if (m > 0)
+    {
+        flush();
+    }
+
     auto bodyOf = [&](const label i)
     {
         contactLaw::body b;
@@ -850,47 +933,6 @@ void Foam::GreenSandFast<CloudType>::contactForces
         b.mass = m_[i];
         return b;
     };
-
-    // Particle-particle: the pairs of the list, each history in place
-    for (label i = 0; i < n; ++i)
-    {
-        const label k0 = nbrStart_[i];
-        const label k1 = nbrStart_[i + 1];
-        if (k0 == k1)
-        {
-            continue;
-        }
-        const contactLaw::body bi = bodyOf(i);
-        vec3 Fi = F_[i];
-        vec3 Ti = T_[i];
-        for (label k = k0; k < k1; ++k)
-        {
-            const label j = nbr_[k];
-            const vec3 d = bi.position - x_[j];
-            const double touch = bi.radius + r_[j];
-            if (dot(d, d) >= touch*touch)
-            {
-                history_[k] = vec3();
-                continue;
-            }
-
-            const contactLaw::contactGeometry g =
-                contactLaw::pairGeometry(bi, bodyOf(j), pairConstants_[k]);
-            const contactLaw::contactForces f =
-                contactLaw::greenSandContact(g, params, history_[k], h);
-
-            Fi = Fi + f.forceOnI;
-            Ti = Ti + f.torqueOnI;
-            if (j < n)
-            {
-                // An image's own particle gets its share from its own pair
-                F_[j] = F_[j] - f.forceOnI;
-                T_[j] = T_[j] + f.torqueOnJ;
-            }
-        }
-        F_[i] = Fi;
-        T_[i] = Ti;
-    }
 
     // Particle-wall: mesh sites as PairCollision classifies them, and the
     // walls given by formula, all through greenSandWall

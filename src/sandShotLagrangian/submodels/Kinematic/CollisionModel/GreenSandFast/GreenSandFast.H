@@ -77,6 +77,7 @@ SourceFiles
 #include "GreenSandPair.H"
 #include "GreenSandWall.H"
 #include "contactGeometry.H"
+#include "greenSandContactBatch.H"
 
 #include <cstdint>
 #include <unordered_map>
@@ -106,6 +107,11 @@ public:
 
 
 private:
+
+    //- Touching pairs given to the law at once (greenSandContactBatch):
+    //  a few vector widths, the block well inside the first-level cache
+    static constexpr int contactBatchSize = 32;
+
 
     // Private data
 
