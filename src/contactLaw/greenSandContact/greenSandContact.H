@@ -6,9 +6,12 @@ Function
 
 Description
     The green-sand contact law of the seed paper (eqs. 1-7), composed from
-    its parts; the one place the law is written. Pure: it knows the two
-    bodies' state (contactGeometry), the coefficients of the contact type
-    and the contact's tangential history, nothing of the mesh.
+    its parts: the statement of the law that every path uses or is held
+    to (greenSandContactBatch takes the same steps for a block of contacts
+    side by side; the unit tests hold the two to the same results). Pure:
+    it knows the two bodies' state (contactGeometry), the coefficients of
+    the contact type and the contact's tangential history, nothing of the
+    mesh.
 
         F_n   = hertzNormal + constantCohesion             (along n)
         F_t   = mindlinTangential(|F_n|)                   (capped by Coulomb)

@@ -889,6 +889,7 @@ void Foam::GreenSandFast<CloudType>::contactForces
             const vec3 d = xi - x_[j];
             const double touch = ri + r_[j];
             const double dSqr = dot(d, d);
+            // Apart, or at one centre (no normal): no contact
             if (dSqr >= touch*touch || dSqr <= 0)
             {
                 history_[k] = vec3();
