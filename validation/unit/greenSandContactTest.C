@@ -930,7 +930,8 @@ void expectBatchMatchesScalar(const contactParameters& p, unsigned seed)
         (
             (Ri + Rj - delta)*n0, Ri, randomVector(1e-3), randomVector(1)
         );
-        const body j = makeBody(vec3(), Rj, randomVector(1e-3), randomVector(1));
+        const body j =
+            makeBody(vec3(), Rj, randomVector(1e-3), randomVector(1));
         // The slip length mu |F_n|/k_t of this contact
         const pairConstants k = pairConstantsOf(i, j);
         const contactGeometry g = pairGeometry(i, j, k);

@@ -734,7 +734,8 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
             // an image goes by its particle's origProc and origId)
             auto lastHistory = [&](const label a, const label b, vec3& h)
             {
-                const auto iter = lastRow.find(identityKey(origProc_[a], origId_[a]));
+                const auto iter =
+                    lastRow.find(identityKey(origProc_[a], origId_[a]));
                 if (iter == lastRow.end()) return false;
                 const label row = iter->second;
                 for (label q = nbrStart_[row]; q < nbrStart_[row + 1]; ++q)
@@ -1490,7 +1491,8 @@ void Foam::GreenSandFast<CloudType>::advance
         }
         for (parcelType* pPtr : arrived)
         {
-            const auto iter = left.find(identityKey(pPtr->origProc(), pPtr->origId()));
+            const auto iter =
+                left.find(identityKey(pPtr->origProc(), pPtr->origId()));
             if (iter != left.end())
             {
                 pPtr->U() = iter->second;
