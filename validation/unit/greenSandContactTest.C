@@ -898,8 +898,8 @@ TEST(Impact, WallReboundsAtRestitution)
 // greenSandContactBatch against greenSandContact, contact by contact, over
 // random touching pairs of unequal grains: overlaps from 1e-8 to 2 % of the
 // radius, velocities of mm/s and spins of rad/s, histories from none to
-// twice the contact's slip length (so that the Coulomb cap acts in some and not
-// in others), rolling on (spin in the tangent plane or whole) and off. The
+// twice the contact's slip length (so that the Coulomb cap acts in some and
+// not in others), rolling on (spin in the tangent plane or whole) and off. The
 // two differ only where the compiler fuses or orders a multiply-add
 // differently: 1e-12 of each quantity's largest magnitude over the sample
 // (a wrong term, a wrong sign or a missed cap is of order 1).
@@ -946,21 +946,14 @@ void expectBatchMatchesScalar(const contactParameters& p, unsigned seed)
           ? vec3()
           : (slip*(1 + unitRandom(random)))*unit(t - dot(t, n0)*n0);
 
-        const vec3 r = i.position - j.position;
-        const vec3 v = i.velocity - j.velocity;
-        b.rx[c] = r.x; b.ry[c] = r.y; b.rz[c] = r.z;
-        b.vx[c] = v.x; b.vy[c] = v.y; b.vz[c] = v.z;
-        b.wix[c] = i.omega.x; b.wiy[c] = i.omega.y; b.wiz[c] = i.omega.z;
-        b.wjx[c] = j.omega.x; b.wjy[c] = j.omega.y; b.wjz[c] = j.omega.z;
-        b.radiusI[c] = Ri; b.radiusJ[c] = Rj;
-        b.effectiveRadius[c] = k.effectiveRadius;
-        b.effectiveMass[c] = k.effectiveMass;
-        b.minRadius[c] = k.minRadius;
-        b.inverseInertiaSum[c] = k.inverseInertiaSum;
-        b.hx[c] = history.x; b.hy[c] = history.y; b.hz[c] = history.z;
+        b.set
+        (
+            c, i.position - j.position, i.velocity - j.velocity, i.omega,
+            j.omega, Ri, Rj, k, history
+        );
 
         const vec3 before = history;
-        scalar[c] = greenSandContact(pairGeometry(i, j, k), p, history, dt);
+        scalar[c] = greenSandContact(g, p, history, dt);
         scalarHistory[c] = history;
         const vec3 elastic = before + dt*g.tangentialVelocity;
         slipping += mag(history - elastic) > 1e-6*mag(elastic);
@@ -981,14 +974,13 @@ void expectBatchMatchesScalar(const contactParameters& p, unsigned seed)
     double fErr = 0, tiErr = 0, tjErr = 0, hErr = 0;
     for (int c = 0; c < n; ++c)
     {
-        fErr = std::max(fErr, mag(scalar[c].forceOnI
-            - vec3(b.fx[c], b.fy[c], b.fz[c]))/fMax);
-        tiErr = std::max(tiErr, mag(scalar[c].torqueOnI
-            - vec3(b.tix[c], b.tiy[c], b.tiz[c]))/tiMax);
-        tjErr = std::max(tjErr, mag(scalar[c].torqueOnJ
-            - vec3(b.tjx[c], b.tjy[c], b.tjz[c]))/tjMax);
-        hErr = std::max(hErr, mag(scalarHistory[c]
-            - vec3(b.hx[c], b.hy[c], b.hz[c]))/hMax);
+        fErr = std::max(fErr,
+            mag(scalar[c].forceOnI - b.forceOnI(c))/fMax);
+        tiErr = std::max(tiErr,
+            mag(scalar[c].torqueOnI - b.torqueOnI(c))/tiMax);
+        tjErr = std::max(tjErr,
+            mag(scalar[c].torqueOnJ - b.torqueOnJ(c))/tjMax);
+        hErr = std::max(hErr, mag(scalarHistory[c] - b.history(c))/hMax);
     }
     std::cout
         << "[ measured ] batch against scalar (" << slipping << " of " << n

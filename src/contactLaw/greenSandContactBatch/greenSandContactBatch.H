@@ -37,8 +37,6 @@ namespace contactLaw
 template<int Size>
 struct contactBatch
 {
-    static constexpr int size = Size;
-
     // In: r_i - r_j, v_i - v_j, the spins, the radii, the pair constants
     double rx[Size], ry[Size], rz[Size];
     double vx[Size], vy[Size], vz[Size];
@@ -55,6 +53,46 @@ struct contactBatch
     double fx[Size], fy[Size], fz[Size];
     double tix[Size], tiy[Size], tiz[Size];
     double tjx[Size], tjy[Size], tjz[Size];
+
+    //- Contact c: r_i - r_j, v_i - v_j, the spins, the radii, the pair's
+    //  constants and its tangential history
+    void set
+    (
+        const int c,
+        const vec3& r,
+        const vec3& v,
+        const vec3& wi,
+        const vec3& wj,
+        const double Ri,
+        const double Rj,
+        const pairConstants& k,
+        const vec3& history
+    )
+    {
+        rx[c] = r.x; ry[c] = r.y; rz[c] = r.z;
+        vx[c] = v.x; vy[c] = v.y; vz[c] = v.z;
+        wix[c] = wi.x; wiy[c] = wi.y; wiz[c] = wi.z;
+        wjx[c] = wj.x; wjy[c] = wj.y; wjz[c] = wj.z;
+        radiusI[c] = Ri;
+        radiusJ[c] = Rj;
+        effectiveRadius[c] = k.effectiveRadius;
+        effectiveMass[c] = k.effectiveMass;
+        minRadius[c] = k.minRadius;
+        inverseInertiaSum[c] = k.inverseInertiaSum;
+        hx[c] = history.x; hy[c] = history.y; hz[c] = history.z;
+    }
+
+    // Contact c's results
+    vec3 history(const int c) const { return vec3(hx[c], hy[c], hz[c]); }
+    vec3 forceOnI(const int c) const { return vec3(fx[c], fy[c], fz[c]); }
+    vec3 torqueOnI(const int c) const
+    {
+        return vec3(tix[c], tiy[c], tiz[c]);
+    }
+    vec3 torqueOnJ(const int c) const
+    {
+        return vec3(tjx[c], tjy[c], tjz[c]);
+    }
 };
 
 

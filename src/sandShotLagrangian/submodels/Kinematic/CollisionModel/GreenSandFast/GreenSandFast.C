@@ -858,15 +858,15 @@ void Foam::GreenSandFast<CloudType>::contactForces
             const label k = pairOf[c];
             const label i = firstOf[c];
             const label j = nbr_[k];
-            history_[k] = vec3(batch.hx[c], batch.hy[c], batch.hz[c]);
-            const vec3 force(batch.fx[c], batch.fy[c], batch.fz[c]);
+            history_[k] = batch.history(c);
+            const vec3 force = batch.forceOnI(c);
             F_[i] = F_[i] + force;
-            T_[i] = T_[i] + vec3(batch.tix[c], batch.tiy[c], batch.tiz[c]);
+            T_[i] = T_[i] + batch.torqueOnI(c);
             if (j < n)
             {
                 // An image's own particle gets its share from its own pair
                 F_[j] = F_[j] - force;
-                T_[j] = T_[j] + vec3(batch.tjx[c], batch.tjy[c], batch.tjz[c]);
+                T_[j] = T_[j] + batch.torqueOnJ(c);
             }
         }
         m = 0;
@@ -897,21 +897,11 @@ void Foam::GreenSandFast<CloudType>::contactForces
                 continue;
             }
 
-            const vec3 v = Ui - U_[j];
-            const vec3& Wj = W_[j];
-            const contactLaw::pairConstants& c = pairConstants_[k];
-            batch.rx[m] = d.x; batch.ry[m] = d.y; batch.rz[m] = d.z;
-            batch.vx[m] = v.x; batch.vy[m] = v.y; batch.vz[m] = v.z;
-            batch.wix[m] = Wi.x; batch.wiy[m] = Wi.y; batch.wiz[m] = Wi.z;
-            batch.wjx[m] = Wj.x; batch.wjy[m] = Wj.y; batch.wjz[m] = Wj.z;
-            batch.radiusI[m] = ri;
-            batch.radiusJ[m] = r_[j];
-            batch.effectiveRadius[m] = c.effectiveRadius;
-            batch.effectiveMass[m] = c.effectiveMass;
-            batch.minRadius[m] = c.minRadius;
-            batch.inverseInertiaSum[m] = c.inverseInertiaSum;
-            const vec3& hk = history_[k];
-            batch.hx[m] = hk.x; batch.hy[m] = hk.y; batch.hz[m] = hk.z;
+            batch.set
+            (
+                m, d, Ui - U_[j], Wi, W_[j], ri, r_[j], pairConstants_[k],
+                history_[k]
+            );
             pairOf[m] = k;
             firstOf[m] = i;
             if (++m == contactBatchSize)
