@@ -636,27 +636,53 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     {
         cellStart[c + 1] += cellStart[c];
     }
+    // The particles by cell, with a copy of their positions and radii in
+    // that order: the search below reads these in runs, not at random
     std::vector<label> cellItems(n);
+    std::vector<vec3> cellX(n);
+    std::vector<double> cellR(n);
     {
         std::vector<label> fill(cellStart.begin(), cellStart.end() - 1);
         for (label i = 0; i < n; ++i)
         {
-            cellItems[fill[cellOf[i]]++] = i;
+            const label q = fill[cellOf[i]]++;
+            cellItems[q] = i;
+            cellX[q] = x_[i];
+            cellR[q] = r_[i];
         }
     }
 
+    // The most particles one row of three cells holds: a bound on the
+    // candidates a particle adds to the list before they are tested
+    label rowMax = 0;
+    for (label c = 0; c < nx*ny*nz; ++c)
+    {
+        const label c0 = c - (c % nx > 0);
+        const label c1 = c + (c % nx < nx - 1);
+        rowMax = std::max(rowMax, cellStart[c1 + 1] - cellStart[c0]);
+    }
+
     std::vector<label> start(nReal_ + 1, 0);
-    std::vector<label> nbr;
+    std::vector<label> nbr(nbr_.size() + n + 9*rowMax);
     std::vector<vec3> history;
-    nbr.reserve(nbr_.size() + n);
-    history.reserve(nbr_.size() + n);
+    history.reserve(nbr.size());
+    label nPairs = 0;
 
     for (label i = 0; i < nReal_; ++i)
     {
+        if (nPairs + 9*rowMax > label(nbr.size()))
+        {
+            nbr.resize(2*nbr.size() + 9*rowMax);
+        }
+
+        const vec3 xi = x_[i];
+        const double ri = r_[i];
         const label c = cellOf[i];
         const label ci = c % nx;
         const label cj = (c/nx) % ny;
         const label ck = c/(nx*ny);
+        const label i0 = std::max(ci - 1, label(0));
+        const label i1 = std::min(ci + 1, nx - 1);
 
         for (label dk = -1; dk <= 1; ++dk)
         {
@@ -666,27 +692,25 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
             {
                 const label j = cj + dj;
                 if (j < 0 || j >= ny) continue;
-                for (label di = -1; di <= 1; ++di)
+
+                // The row's three cells are one run of the cell list. Each
+                // candidate is written, and kept (the count moves on) if it
+                // is listed: no branch on the test, whose outcome a
+                // processor cannot guess
+                const label row = nx*(j + ny*k);
+                const label q1 = cellStart[i1 + row + 1];
+                for (label q = cellStart[i0 + row]; q < q1; ++q)
                 {
-                    const label ii = ci + di;
-                    if (ii < 0 || ii >= nx) continue;
-                    const label cc = ii + nx*(j + ny*k);
-                    for (label q = cellStart[cc]; q < cellStart[cc + 1]; ++q)
-                    {
-                        const label other = cellItems[q];
-                        if (other <= i) continue;
-                        const vec3 d = x_[i] - x_[other];
-                        const double reach = r_[i] + r_[other] + skin_;
-                        if (dot(d, d) < reach*reach)
-                        {
-                            nbr.push_back(other);
-                            history.push_back(vec3());
-                        }
-                    }
+                    const label other = cellItems[q];
+                    const vec3 d = xi - cellX[q];
+                    const double reach = ri + cellR[q] + skin_;
+                    nbr[nPairs] = other;
+                    nPairs += (other > i) & (dot(d, d) < reach*reach);
                 }
             }
         }
-        start[i + 1] = label(nbr.size());
+        start[i + 1] = nPairs;
+        history.resize(nPairs);
 
         // Carry the histories over: the rows are short, the search is per
         // rebuild, not per pair and sub-step
@@ -769,6 +793,7 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
         }
     }
 
+    nbr.resize(nPairs);
     nbrStart_.swap(start);
     nbr_.swap(nbr);
     history_.swap(history);
