@@ -47,7 +47,7 @@ Foam::autoPtr<Foam::OFstream> Foam::sandShotReport::openFile
 
 Foam::sandShotReport::sandShotReport
 (
-    const basicKinematicCollidingCloud& cloud,
+    const sandShotCloud& cloud,
     const airPhase& air
 )
 :

@@ -32,6 +32,7 @@ SourceFiles
 #define sandShotReport_H
 
 #include "airPhase.H"
+#include "sandShotCloud.H"
 #include "OFstream.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -47,7 +48,7 @@ class sandShotReport
 {
     // Private data
 
-        const basicKinematicCollidingCloud& cloud_;
+        const sandShotCloud& cloud_;
 
         const airPhase& air_;
 
@@ -79,7 +80,7 @@ public:
 
         sandShotReport
         (
-            const basicKinematicCollidingCloud& cloud,
+            const sandShotCloud& cloud,
             const airPhase& air
         );
 

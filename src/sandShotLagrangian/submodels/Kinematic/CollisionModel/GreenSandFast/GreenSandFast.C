@@ -108,15 +108,21 @@ void Foam::GreenSandFast<CloudType>::addWallFace
     // Planar when every point lies on the plane of centre and normal to
     // within 1e-9 of the face's size
     bool planar = true;
+    scalar radius = 0;
+    scalar offPlane = 0;
     for (const point& pt : points)
     {
         planar = planar && mag((pt - centre) & normal) < 1e-9*size;
+        radius = max(radius, mag(pt - centre));
+        offPlane = max(offPlane, mag((pt - centre) & normal));
     }
 
     wallPoints_.push_back(points);
     wallLocalFace_.push_back(f);
     wallNormal_.push_back(normal);
     wallCentre_.push_back(centre);
+    wallRadius_.push_back(radius);
+    wallOffPlane_.push_back(offPlane);
     wallU_.push_back(Zero);
     wallPlanar_.push_back(planar);
     wallFace_.push_back(facei);
@@ -663,9 +669,10 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     }
 
     std::vector<label> start(nReal_ + 1, 0);
+    // The histories zeroed once, beside the list (each slot serves one
+    // pair, so a pair with no history carried over keeps its zero)
     std::vector<label> nbr(nbr_.size() + n + 9*rowMax);
-    std::vector<vec3> history;
-    history.reserve(nbr.size());
+    std::vector<vec3> history(nbr.size());
     label nPairs = 0;
 
     for (label i = 0; i < nReal_; ++i)
@@ -673,6 +680,7 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
         if (nPairs + 9*rowMax > label(nbr.size()))
         {
             nbr.resize(2*nbr.size() + 9*rowMax);
+            history.resize(nbr.size());
         }
 
         const vec3 xi = x_[i];
@@ -710,7 +718,6 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
             }
         }
         start[i + 1] = nPairs;
-        history.resize(nPairs);
 
         // Carry the histories over: the rows are short, the search is per
         // rebuild, not per pair and sub-step
@@ -794,6 +801,7 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     }
 
     nbr.resize(nPairs);
+    history.resize(nPairs);
     nbrStart_.swap(start);
     nbr_.swap(nbr);
     history_.swap(history);
@@ -1005,6 +1013,22 @@ void Foam::GreenSandFast<CloudType>::contactForces
                 continue;
             }
 
+            // A lower bound on the distance to any point of the face, from
+            // the circle round its points (radius) and how far they stand
+            // off its plane: beyond a radius, no contact. Most faces beside
+            // the one under a particle go here rather than to nearestPoint
+            // below. The margin (1e-6) leaves every face near the bound to
+            // the exact test, so the contacts are unchanged
+            {
+                const vector inPlane(pos - wallCentre_[w] - height*normal);
+                const scalar across = max(mag(inPlane) - wallRadius_[w], 0);
+                const scalar off = max(mag(height) - wallOffPlane_[w], 0);
+                if (sqr(across) + sqr(off) > sqr(r)*(1 + 1e-6))
+                {
+                    continue;
+                }
+            }
+
             const face& f = wallLocalFace_[w];
             const pointField& points = wallPoints_[w];
 
@@ -1116,7 +1140,11 @@ void Foam::GreenSandFast<CloudType>::contactForces
 
 
 template<class CloudType>
-void Foam::GreenSandFast<CloudType>::writeRecords(const bool pairHistories)
+void Foam::GreenSandFast<CloudType>::writeRecords
+(
+    const bool pairHistories,
+    const label nSub
+)
 {
     const label n = nReal_;
     for (label i = 0; pairHistories && i < n; ++i)
@@ -1149,10 +1177,19 @@ void Foam::GreenSandFast<CloudType>::writeRecords(const bool pairHistories)
         }
     }
 
-    // As after a pairCollision sub-step: what no contact touched goes
+    // As after a pairCollision sub-step: what no contact touched goes.
+    // Between write times the pair histories live in the list, not in the
+    // records (nothing reads those until the next write time rewrites
+    // them), so only the wall records need it: those of the particles a
+    // wall touched in the last two sub-steps (the others were dropped at
+    // the sub-step after their last touch). A walk of every parcel a fluid
+    // step was 2 % of a 2 mm chamber shot
     for (label i = 0; i < n; ++i)
     {
-        parcels_[i]->collisionRecords().update();
+        if (pairHistories || wallTouched_[i] >= nSub - 1)
+        {
+            parcels_[i]->collisionRecords().update();
+        }
     }
 }
 
@@ -1190,8 +1227,6 @@ void Foam::GreenSandFast<CloudType>::advance
     const Time& time = this->owner().db().time();
     const polyMesh& mesh = this->owner().mesh();
     const scalar deltaT = time.deltaTValue();
-    const label nSub = nSubCycles();
-    const scalar h = deltaT/nSub;
     const bool writing = time.writeTime();
 
     if (!wallBinsBuilt_)
@@ -1209,24 +1244,23 @@ void Foam::GreenSandFast<CloudType>::advance
     }
     refreshWallVelocities();
 
-    // Gather
+    // Gather. The last step's list holds for the same particles in the
+    // same order (its images and their entries stay; the drift check below
+    // rebuilds it when one has moved half the skin since it was built)
     parcels_.clear();
+    bool sameParticles = listBuilt_;
     for (parcelType& p : cloud)
     {
+        const label i = label(parcels_.size());
+        sameParticles =
+            sameParticles
+         && i < nReal_
+         && p.origId() == origId_[i]
+         && p.origProc() == origProc_[i];
         parcels_.push_back(&p);
     }
     const label n = label(parcels_.size());
-
-    // The last step's list holds for the same particles in the same order
-    // (its images and their entries stay; the drift check below rebuilds
-    // it when one has moved half the skin since it was built)
-    bool sameParticles = listBuilt_ && n == nReal_;
-    for (label i = 0; sameParticles && i < n; ++i)
-    {
-        sameParticles =
-            parcels_[i]->origId() == origId_[i]
-         && parcels_[i]->origProc() == origProc_[i];
-    }
+    sameParticles = sameParticles && n == nReal_;
     if (Pstream::parRun())
     {
         // The lent images are one list for all
@@ -1247,9 +1281,20 @@ void Foam::GreenSandFast<CloudType>::advance
     wallTouched_.assign(n, 0);
 
     const auto& forces = cloud.forces();
+    scalar minRayleighTime = VGREAT;
+    scalar lastD = -1, lastRho = -1, lastRayleighTime = VGREAT;
     for (label i = 0; i < n; ++i)
     {
         parcelType& p = *parcels_[i];
+        if (p.d() != lastD || p.rho() != lastRho)
+        {
+            // A square root and two divisions: once for each run of equal
+            // sizes and densities (all of a one-size shot)
+            lastD = p.d();
+            lastRho = p.rho();
+            lastRayleighTime = pair_.rayleighTime(p);
+            minRayleighTime = min(minRayleighTime, lastRayleighTime);
+        }
         x_[i] = toContact(p.position());
         x0_[i] = x_[i];
         U_[i] = toContact(p.U());
@@ -1290,6 +1335,12 @@ void Foam::GreenSandFast<CloudType>::advance
         aNonCoupled_[i] = Fncp.Su()/massEff_[i];
         dUTrans_[i] = Zero;
     }
+
+    // The sub-steps from the smallest Rayleigh time, taken in this walk
+    // rather than one of its own (GreenSandPair::minRayleighTime)
+    const label nSub =
+        pair_.nSubCycles(returnReduce(minRayleighTime, minOp<scalar>()));
+    const scalar h = deltaT/nSub;
 
     const label rebuilds0 = rebuilds_;
     if (!sameParticles)
@@ -1391,7 +1442,7 @@ void Foam::GreenSandFast<CloudType>::advance
 
     // The pair histories go to the records for the fields written this
     // step; in between they live in the list
-    writeRecords(writing);
+    writeRecords(writing, nSub);
 
     // Scatter; the air's momentum into the cell of the start of the step
     const bool coupled = cloud.solution().coupled();

@@ -136,14 +136,16 @@ private:
             std::unordered_map<label, labelList> wallBinFaces_;
 
             //- Per binned face (the bins hold indices into these): its
-            //  points (and the face over them), unit normal, centre,
-            //  whether it is planar (then a projection inside its edges is
+            //  points (and the face over them), unit normal, centre, the
+            //  largest distance of a point from the centre and from the
+            //  plane, whether it is planar (then a projection inside its edges is
             //  its nearest point) and its velocity this fluid step. The
             //  processor's own faces come first, with their mesh face and
             //  patch; then the copies of other processors' faces in reach
             std::vector<pointField> wallPoints_;
             std::vector<face> wallLocalFace_;
             std::vector<vector> wallNormal_, wallCentre_, wallU_;
+            std::vector<scalar> wallRadius_, wallOffPlane_;
             std::vector<bool> wallPlanar_;
             std::vector<label> wallFace_, wallPatch_;
 
@@ -282,8 +284,10 @@ private:
         );
 
         //- Write the pair histories to the parcels' records (write times
-        //  only), and refresh all records as a pairCollision step does
-        void writeRecords(const bool pairHistories);
+        //  only), and refresh the records as a pairCollision step does
+        //  (all at a write time, else those a wall touched in the last two
+        //  of the nSub sub-steps)
+        void writeRecords(const bool pairHistories, const label nSub);
 
 
 public:

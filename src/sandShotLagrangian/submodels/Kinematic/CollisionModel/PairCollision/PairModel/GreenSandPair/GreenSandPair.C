@@ -5,7 +5,6 @@
 #include "GreenSandPair.H"
 #include "greenSandCoefficients.H"
 #include "greenSandContact.H"
-#include "rayleighTime.H"
 #include "contactLawConversion.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -73,17 +72,7 @@ Foam::scalar Foam::GreenSandPair<CloudType>::minRayleighTime() const
 
     for (const typename CloudType::parcelType& p : this->owner())
     {
-        tR = min
-        (
-            tR,
-            contactLaw::rayleighTime
-            (
-                0.5*p.d(),
-                p.rho(),
-                particle_.youngsModulus,
-                particle_.poissonsRatio
-            )
-        );
+        tR = min(tR, rayleighTime(p));
     }
 
     return returnReduce(tR, minOp<scalar>());
@@ -100,7 +89,16 @@ bool Foam::GreenSandPair<CloudType>::controlsTimestep() const
 template<class CloudType>
 Foam::label Foam::GreenSandPair<CloudType>::nSubCycles() const
 {
-    const scalar tR = minRayleighTime();
+    return nSubCycles(minRayleighTime());
+}
+
+
+template<class CloudType>
+Foam::label Foam::GreenSandPair<CloudType>::nSubCycles
+(
+    const scalar tR
+) const
+{
     if (tR >= VGREAT)
     {
         return max(nSubCycles_, 1);

@@ -49,6 +49,7 @@ SourceFiles
 
 #include "PairModel.H"
 #include "contactCoefficients.H"
+#include "rayleighTime.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -102,9 +103,26 @@ public:
             return params_;
         }
 
+        //- Rayleigh time of one particle
+        scalar rayleighTime(const typename CloudType::parcelType& p) const
+        {
+            return contactLaw::rayleighTime
+            (
+                0.5*p.d(),
+                p.rho(),
+                particle_.youngsModulus,
+                particle_.poissonsRatio
+            );
+        }
+
         //- Smallest Rayleigh time of the particles on all processors
         //  (VGREAT when there are none)
         scalar minRayleighTime() const;
+
+        //- Number of collision sub-steps in this fluid step, given the
+        //  smallest Rayleigh time on all processors (the fast engine takes
+        //  it in its own walk of the parcels)
+        label nSubCycles(const scalar minRayleighTime) const;
 
         //- Whether the model controls the collision sub-step
         virtual bool controlsTimestep() const;
