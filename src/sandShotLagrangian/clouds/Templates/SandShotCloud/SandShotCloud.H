@@ -107,8 +107,9 @@ public:
         //  CollidingCloud::info print them every step, from one walk of
         //  the parcels instead of five (momentum, kinetic energy, particles
         //  per parcel, mass, rotational energy: each a walk of the linked
-        //  list, about 3 % of a 2 mm chamber shot). The same sums in the
-        //  same order, so the same digits
+        //  list; KinematicCloud::info took 4.1 % of a 2 mm chamber shot's
+        //  samples, this 1.3 %). The same sums in the same order, so the
+        //  same digits
         void info()
         {
             vector linearMomentum(Zero);

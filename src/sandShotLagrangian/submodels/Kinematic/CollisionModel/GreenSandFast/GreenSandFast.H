@@ -138,8 +138,9 @@ private:
             //- Per binned face (the bins hold indices into these): its
             //  points (and the face over them), unit normal, centre, the
             //  largest distance of a point from the centre and from the
-            //  plane, whether it is planar (then a projection inside its edges is
-            //  its nearest point) and its velocity this fluid step. The
+            //  plane, whether it is planar (then a projection inside its
+            //  edges is its nearest point) and its velocity this fluid
+            //  step. The
             //  processor's own faces come first, with their mesh face and
             //  patch; then the copies of other processors' faces in reach
             std::vector<pointField> wallPoints_;
