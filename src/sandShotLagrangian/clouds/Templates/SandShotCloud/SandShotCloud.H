@@ -9,7 +9,9 @@ Description
     is handed to the fast collision engine (greenSandFast) when that is the
     selected collision model. Any other collision model (pairCollision with
     greenSandPair and greenSandWall, none) runs as in CollidingCloud, so the
-    cases do not depend on which engine is selected.
+    cases do not depend on which engine is selected. Its log lines (info)
+    come from one walk of the parcels, which also keeps their mass for the
+    solver's report.
 
 \*---------------------------------------------------------------------------*/
 
