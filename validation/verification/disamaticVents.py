@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """disamaticVents: the chamber's vent settings over repeated shots.
 
-Runs run/disamatic at its default size (the 128 x 96 x 40 mm chamber, a
+Runs run/disamatic at its default size (the 128 x 96 x 48 mm chamber, a
 reduced machine chamber) for vent settings 1 (no pocket vents), 2 (the
 lower pocket's vents open) and 3 (both pockets' vents open), shots that
 differ only in the jitter seed, four a setting with the air coupled and
@@ -17,9 +17,11 @@ checks
   means (four shots a setting; one-sided, about 95 % confidence; the
   standard deviation of a shot pooled over that pocket's groups of
   repeated shots). The air drags on the packed sand as on its grains
-  (coarseGrainDrag, the sand's permeability). Measured 2026-12-15, 3-4
-  shots a setting: lower pocket 11.0 -> 22.6 g, upper pocket 7.9 ->
-  10.3 g, a shot scattering by 0.3-1 g. Before the coarse-grained drag
+  (coarseGrainDrag, the sand's permeability). Measured 2026-12-17
+  night, the air on 8 mm cells, 4 shots a setting: lower pocket 9.8 ->
+  24.6 g, upper pocket 9.9 -> 15.7 g, a shot scattering by 0.35-0.45 g
+  (59 and 18 standard errors; on the 4 mm cells of before, 10.9 -> 23.1
+  and 7.5 -> 10.9 g, 44 and 7.8). Before the coarse-grained drag
   (the air through a bed of 4 mm spheres, a thousand times too
   permeable) the upper pocket did not respond: +0.13 g, standard error
   0.49 g, over 12 shots a setting;
