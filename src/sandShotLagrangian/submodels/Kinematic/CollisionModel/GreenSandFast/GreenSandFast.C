@@ -105,17 +105,17 @@ void Foam::GreenSandFast<CloudType>::addWallFace
     const point centre(f.centre(points));
     const scalar size = boundBox(points, false).mag();
 
-    // Planar when every point lies on the plane of centre and normal to
+    // The largest distance of a point from the centre and from the plane
+    // of centre and normal; planar when every point lies on that plane to
     // within 1e-9 of the face's size
-    bool planar = true;
     scalar radius = 0;
     scalar offPlane = 0;
     for (const point& pt : points)
     {
-        planar = planar && mag((pt - centre) & normal) < 1e-9*size;
         radius = max(radius, mag(pt - centre));
         offPlane = max(offPlane, mag((pt - centre) & normal));
     }
+    const bool planar = offPlane < 1e-9*size;
 
     wallPoints_.push_back(points);
     wallLocalFace_.push_back(f);
@@ -987,7 +987,7 @@ void Foam::GreenSandFast<CloudType>::contactForces
         const label w1 = wallCandidateStart_[i + 1];
         if (w0 == w1 && !analytic)
         {
-            if (!last && wallTouched_[i] >= s - 1)
+            if (!last && wallTouchedSince(i, s - 1))
             {
                 // Drop the records no contact touched, as after a
                 // pairCollision sub-step
@@ -1131,7 +1131,7 @@ void Foam::GreenSandFast<CloudType>::contactForces
             wallTouched_[i] = s;
         }
 
-        if (!last && wallTouched_[i] >= s - 1)
+        if (!last && wallTouchedSince(i, s - 1))
         {
             parcels_[i]->collisionRecords().update();
         }
@@ -1187,7 +1187,7 @@ void Foam::GreenSandFast<CloudType>::writeRecords
     // samples, 1.3 % now
     for (label i = 0; i < n; ++i)
     {
-        if (pairHistories || wallTouched_[i] >= nSub - 1)
+        if (pairHistories || wallTouchedSince(i, nSub - 1))
         {
             parcels_[i]->collisionRecords().update();
         }
@@ -1283,7 +1283,7 @@ void Foam::GreenSandFast<CloudType>::advance
 
     const auto& forces = cloud.forces();
     scalar minRayleighTime = VGREAT;
-    scalar lastD = -1, lastRho = -1, lastRayleighTime = VGREAT;
+    scalar lastD = -1, lastRho = -1;
     for (label i = 0; i < n; ++i)
     {
         parcelType& p = *parcels_[i];
@@ -1293,8 +1293,7 @@ void Foam::GreenSandFast<CloudType>::advance
             // sizes and densities (all of a one-size shot)
             lastD = p.d();
             lastRho = p.rho();
-            lastRayleighTime = pair_.rayleighTime(p);
-            minRayleighTime = min(minRayleighTime, lastRayleighTime);
+            minRayleighTime = min(minRayleighTime, pair_.rayleighTime(p));
         }
         x_[i] = toContact(p.position());
         x0_[i] = x_[i];

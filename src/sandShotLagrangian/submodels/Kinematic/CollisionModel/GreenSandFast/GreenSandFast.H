@@ -284,6 +284,13 @@ private:
             const bool last
         );
 
+        //- Whether a wall touched particle i at sub-step s or later: then
+        //  its records may hold wall entries the next update drops
+        bool wallTouchedSince(const label i, const label s) const
+        {
+            return wallTouched_[i] >= s;
+        }
+
         //- Write the pair histories to the parcels' records (write times
         //  only), and refresh the records as a pairCollision step does
         //  (all at a write time, else those a wall touched in the last two
