@@ -8,7 +8,7 @@ On the normalImpact case:
   each stop sandShotFoam with a FOAM FATAL (IO) ERROR whose text
   names the keyword and constant/sandCloudProperties;
 - a particle density (constantProperties rho0) that is not positive stops
-  naming rho0;
+  naming rho0; an overlap warning ratio out of (0, 1) names overlapWarning;
 - a particle wider than maxInteractionDistance stops naming the entry, on
   either engine; the fast engine (greenSandFast) with a skin out of
   (0, 1] too;
@@ -57,6 +57,9 @@ def main():
                  ['restitution', where, 'greenSandWallCoeffs'])
     expect_error('Poisson ratio 0.5', setter(CONST + 'poissonsRatio', 0.5),
                  ['poissonsRatio', where, 'constantProperties'])
+    expect_error('overlap warning above 1',
+                 setter(V.PAIR + 'overlapWarning', 1.5),
+                 ['overlapWarning', where, 'greenSandPairCoeffs'])
     expect_error('negative particle density', setter(CONST + 'rho0', -2500),
                  ['rho0', where, 'constantProperties', 'positive'])
     expect_error('negative friction', setter(V.WALL + 'staticFriction', -1),

@@ -8,7 +8,8 @@ sphere hits a wall at v = 1 m/s.
       t_c = 2.868 (m*^2/(R* E*^2 v))^(1/5)
   and maximum overlap
       delta_max = (15 m* v^2/(16 sqrt(R*) E*))^(2/5)
-  (Hertz; Johnson, Contact Mechanics, 1985, sec. 11.1), within 2 %.
+  (Hertz; Johnson, Contact Mechanics, 1985, sec. 11.1), within 2 %; the
+  solver's overlap monitor (overlap.dat) gives the larger delta_max/R.
 - Damped, restitution e in {0.3, 0.6, 0.9}: rebound speed e v, within 2 %,
   particle-particle and particle-wall.
 - The same wall sphere against a wall given by formula (analyticWalls: a
@@ -103,6 +104,7 @@ def main():
     Epw, _ = V.effective_moduli(m['E'], m['nu'], m['Ew'], m['nuw'])
 
     V.header('Elastic normal impact (restitution 1) against Hertz')
+    dmaxes = []
     for label, hist, Es, ms, Rs in (
             ('particle-particle', pair, Epp, mass/2, R/2),
             ('particle-wall', wall, Epw, mass, R)):
@@ -113,6 +115,12 @@ def main():
         dmax = (15*ms*v**2/(16*math.sqrt(Rs)*Es))**0.4
         V.check(label + ' contact duration [s]', t1 - t0, tc, TOL)
         V.check(label + ' maximum overlap [m]', -gmin, dmax, TOL)
+        dmaxes.append(dmax)
+
+    # The solver's own overlap monitor (contactOverlap, overlap.dat): the
+    # largest contact's delta/R_min over the run is Hertz's largest overlap
+    monitored = max(r[1] for r in V.time_series(base, 'overlap.dat')[0])
+    V.check('monitored largest overlap/radius', monitored, max(dmaxes)/R, TOL)
 
     V.header('Damped normal impact: rebound speed e v')
     for e in (0.3, 0.6, 0.9):

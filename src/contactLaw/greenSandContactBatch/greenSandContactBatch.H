@@ -53,10 +53,11 @@ struct contactBatch
     // In and out: the tangential history
     double hx[Size], hy[Size], hz[Size];
 
-    // Out: force on i, torques on i and j
+    // Out: force on i, torques on i and j, overlap over the smaller radius
     double fx[Size], fy[Size], fz[Size];
     double tix[Size], tiy[Size], tiz[Size];
     double tjx[Size], tjy[Size], tjz[Size];
+    double overlapRatio[Size];
 
     //- Contact c: r_i - r_j, v_i - v_j, the spins, the radii, the pair's
     //  constants and its tangential history
@@ -138,6 +139,7 @@ inline void greenSandContactBatch
         b.tjx[c] = f.torqueOnJ.x;
         b.tjy[c] = f.torqueOnJ.y;
         b.tjz[c] = f.torqueOnJ.z;
+        b.overlapRatio[c] = g.overlap/k.minRadius;
     }
 }
 

@@ -118,6 +118,14 @@ Foam::sandShotReport::sandShotReport
             "# t injected inDomain retained escaped imbalance" + groups
         );
 
+        overlapFile_ = openFile
+        (
+            dir, "overlap.dat",
+            "# Contact overlap over the smaller radius (contactOverlap), the"
+            " largest and the mean over\n# the step's contacts and collision"
+            " sub-steps, and the contacts counted\n# t max mean contacts"
+        );
+
         if (air.coupled())
         {
             ventFlowFile_ = openFile
@@ -185,6 +193,10 @@ void Foam::sandShotReport::write()
         (runTime.value() - runTime.startTime().value())
        /max(runTime.endTime().value() - runTime.startTime().value(), VSMALL);
 
+    // The contacts' overlap over radius this step (contactOverlap; its
+    // warning before the progress line, not inside it)
+    const contactOverlap::sample overlap = contactOverlap::New(cloud_).take();
+
     Info<< "progress: t = " << runTime.timeName()
         << " s, particles = " << returnReduce(cloud_.size(), sumOp<label>())
         << ", sand injected = " << injected
@@ -196,6 +208,8 @@ void Foam::sandShotReport::write()
         Info<< ", Co = " << air_.CourantNumber()
             << ", p mean = " << air_.meanPressure() << " Pa";
     }
+    Info<< ", overlap max " << std::round(1e4*overlap.max)/100 << " % mean "
+        << std::round(1e4*overlap.mean)/100 << " %";
     Info<< ", wall time left ~ "
         << (done > 0 ? max(elapsed*(1 - done)/done, 0) : 0) << " s" << endl;
 
@@ -323,6 +337,9 @@ void Foam::sandShotReport::write()
         }
         mass<< endl;
 
+        overlapFile_() << runTime.value() << ' ' << overlap.max << ' '
+            << overlap.mean << ' ' << overlap.contacts << endl;
+
         if (air_.coupled())
         {
             OFstream& flow = ventFlowFile_();
@@ -347,7 +364,7 @@ void Foam::sandShotReport::write()
         }
     }
 
-    if (runTime.writeTime() && air_.coupled())
+    if (runTime.writeTime())
     {
         summary();
     }
@@ -356,6 +373,9 @@ void Foam::sandShotReport::write()
 
 void Foam::sandShotReport::summary() const
 {
+    const contactOverlap& overlap = contactOverlap::New(cloud_);
+    Info<< "overlap check: largest overlap/radius = " << overlap.runMax()
+        << " (warning above " << overlap.warningRatio() << ")" << endl;
     if (air_.coupled())
     {
         Info<< "incompressible check: largest chamber gauge/absolute "

@@ -9,7 +9,8 @@ Description
     Progress and mass balance of the sand shot, every time step:
     - the log: simulated time, particles, sand mass injected, in the
       domain, retained at each vent group and escaped, air Courant number
-      and mean chamber pressure (coupled), the wall time left;
+      and mean chamber pressure (coupled), the contacts' largest and mean
+      overlap over radius, the wall time left;
     - postProcessing/sandShot/<startTime>/, one file per quantity, each
       with a header:
         sandMass.dat        t injected inDomain retained escaped imbalance
@@ -23,6 +24,8 @@ Description
                             air volume in the chamber and the sand volume
                             injected [m^3] (coupled): the volume balance
                             of a shot
+        overlap.dat         t, the contacts' largest and mean overlap over
+                            radius, contacts counted (contactOverlap)
         shot.dat            t, hopper and chamber-at-slot gauge pressures
                             [Pa], air in [m^3/s], sand in [kg/s] (with
                             constant/shotColumn)
@@ -49,6 +52,7 @@ SourceFiles
 #include "airPhase.H"
 #include "sandShotCloud.H"
 #include "OFstream.H"
+#include "contactOverlap.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -78,6 +82,7 @@ class sandShotReport
         autoPtr<OFstream> pressureFile_;
         autoPtr<OFstream> airBalanceFile_;
         autoPtr<OFstream> shotFile_;
+        autoPtr<OFstream> overlapFile_;
 
         //- Ambient absolute pressure [Pa] (the shot column's, else 1 atm)
         scalar ambientPressure_;

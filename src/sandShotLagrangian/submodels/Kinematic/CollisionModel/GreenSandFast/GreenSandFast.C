@@ -894,12 +894,14 @@ void Foam::GreenSandFast<CloudType>::contactForces
     label pairOf[contactBatchSize];
     label firstOf[contactBatchSize];
     int m = 0;
+    contactOverlap& overlap = pair_.overlap();
 
     auto flush = [&]()
     {
         contactLaw::greenSandContactBatch(batch, params, h, m);
         for (int c = 0; c < m; ++c)
         {
+            overlap.add(batch.overlapRatio[c]);
             const label k = pairOf[c];
             const label i = firstOf[c];
             const label j = nbr_[k];

@@ -43,8 +43,11 @@ Foam::GreenSandPair<CloudType>::GreenSandPair
     (
         this->coeffDict().template getOrDefault<label>("nSubCycles", 0)
     ),
-    reportedSubCycles_(-1)
+    reportedSubCycles_(-1),
+    overlap_(contactOverlap::New(cloud))
 {
+    overlap_.readWarningRatio(this->coeffDict());
+
     // The density enters the Rayleigh time's square root and every mass
     const dictionary& constProps = cloud.constProps().dict();
     const scalar rho0 = constProps.get<scalar>("rho0");
@@ -220,6 +223,7 @@ void Foam::GreenSandPair<CloudType>::evaluatePair
         );
 
     historyA = toFoam(history);
+    overlap_.add(g.overlap/g.minRadius);
     historyB = -historyA;
 
     const scalar ramp = this->forceCoeff(pA, pB);

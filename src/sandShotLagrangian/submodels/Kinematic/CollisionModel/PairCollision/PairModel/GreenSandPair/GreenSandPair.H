@@ -49,6 +49,7 @@ Usage
         rollingSpin          relative; // optional: relative | tangential
         frictionLoad         net;   // optional: net | adhesive
         rayleighTimeFraction 0.2;     // optional, default 0.2
+        overlapWarning       0.05;    // optional: largest delta/R warned
         nSubCycles           20;      // optional, default: from t_R
     }
     \endverbatim
@@ -62,6 +63,7 @@ SourceFiles
 #define GreenSandPair_H
 
 #include "PairModel.H"
+#include "contactOverlap.H"
 #include "contactCoefficients.H"
 #include "rayleighTime.H"
 
@@ -92,6 +94,9 @@ class GreenSandPair
         //- Last reported number of sub-steps
         mutable label reportedSubCycles_;
 
+        //- The cloud's overlap monitor (contactOverlap), each contact added
+        contactOverlap& overlap_;
+
 
     // Private Member Functions
 
@@ -121,6 +126,12 @@ public:
         const contactLaw::contactParameters& parameters() const
         {
             return params_;
+        }
+
+        //- The cloud's overlap monitor
+        contactOverlap& overlap() const
+        {
+            return overlap_;
         }
 
         //- Rayleigh time of one particle

@@ -38,7 +38,8 @@ Foam::GreenSandWall<CloudType>::GreenSandWall
     flatVelocities_(),
     sharpVelocities_(),
     flatPatches_(),
-    sharpPatches_()
+    sharpPatches_(),
+    overlap_(contactOverlap::New(cloud))
 {
     sharpParams_.cohesionEnergy = 0;
 
@@ -92,6 +93,7 @@ bool Foam::GreenSandWall<CloudType>::touch
         contactLaw::greenSandContact(g, params, history, dt);
 
     record = toFoam(history);
+    overlap_.add(g.overlap/g.minRadius);
 
     force = toFoam(f.forceOnI);
     torque = toFoam(f.torqueOnI);

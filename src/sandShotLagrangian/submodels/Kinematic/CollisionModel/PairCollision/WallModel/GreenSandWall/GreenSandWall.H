@@ -58,6 +58,7 @@ SourceFiles
 #include "WallModel.H"
 #include "contactCoefficients.H"
 #include "contactGeometry.H"
+#include "contactOverlap.H"
 #include "AnalyticWalls.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -102,6 +103,9 @@ class GreenSandWall
         mutable DynamicList<vector> sharpVelocities_;
         mutable DynamicList<label> flatPatches_;
         mutable DynamicList<label> sharpPatches_;
+
+        //- The cloud's overlap monitor (contactOverlap), each contact added
+        contactOverlap& overlap_;
 
 
     // Private Member Functions
