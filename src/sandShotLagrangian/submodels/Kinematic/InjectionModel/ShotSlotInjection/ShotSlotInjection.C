@@ -138,6 +138,7 @@ void Foam::ShotSlotInjection<CloudType>::progress
             break;
         }
     }
+    layers -= heldLayers_;
 }
 
 
@@ -208,7 +209,8 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
     distance1_(0),
     stateTime_(0),
     stateLayers_(0),
-    stateDistance_(0)
+    stateDistance_(0),
+    heldLayers_(this->template getModelProperty<scalar>("heldLayers"))
 {
     const dictionary& d = this->coeffDict();
 
@@ -404,7 +406,8 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
     distance1_(im.distance1_),
     stateTime_(im.stateTime_),
     stateLayers_(im.stateLayers_),
-    stateDistance_(im.stateDistance_)
+    stateDistance_(im.stateDistance_),
+    heldLayers_(im.heldLayers_)
 {}
 
 
@@ -427,8 +430,16 @@ Foam::label Foam::ShotSlotInjection<CloudType>::parcelsToInject
     progress(time0, layers0_, distance0_);
     progress(time1, layers1_, distance1_);
 
-    const label newLayers =
+    label newLayers =
         label(std::floor(layers1_)) - label(std::floor(layers0_));
+    if (newLayers > 0 && slotOccupied())
+    {
+        // The sand below the slot has not moved on: this step's progress
+        // is held back, the layer waits
+        heldLayers_ += layers1_ - layers0_;
+        layers1_ = layers0_;
+        newLayers = 0;
+    }
     return max(newLayers, 0)*lattice_.size();
 }
 
@@ -528,6 +539,11 @@ void Foam::ShotSlotInjection<CloudType>::info(Ostream& os)
 {
     InjectionModel<CloudType>::info(os);
 
+    // The drive's sand the slot has held back so far (its layers waited
+    // for the sand below to move on): injected + held = the drive's
+    os  << "    Sand held back at the slot      = "
+        << heldLayers_*layerMass() << nl;
+
     if
     (
         (
@@ -541,6 +557,47 @@ void Foam::ShotSlotInjection<CloudType>::info(Ostream& os)
         this->setModelProperty("stateLayers", stateLayers_);
         this->setModelProperty("stateDistance", stateDistance_);
     }
+    if (this->writeTime())
+    {
+        this->setModelProperty("heldLayers", heldLayers_);
+    }
+}
+
+
+template<class CloudType>
+bool Foam::ShotSlotInjection<CloudType>::slotOccupied() const
+{
+    const scalar length1 = mag(span1_);
+    const scalar length2 = mag(span2_);
+    const vector e1(span1_/length1);
+    const vector e2(span2_/length2);
+    const scalar margin = 0.5*diameter_;
+
+    // A new particle sits 0.5 d + its advance (at most the step's) below
+    // the slot plane: one closer than a diameter below it would overlap
+    const scalar reach = 1.5*diameter_ + max(distance1_ - distance0_, 0);
+
+    bool occupied = false;
+    for (const typename CloudType::parcelType& p : this->owner())
+    {
+        const vector r(p.position() - origin_);
+        const scalar depth = r & direction_;
+        if (depth < reach && depth > -diameter_)
+        {
+            const scalar a = r & e1;
+            const scalar b = r & e2;
+            if
+            (
+                a > -margin && a < length1 + margin
+             && b > -margin && b < length2 + margin
+            )
+            {
+                occupied = true;
+                break;
+            }
+        }
+    }
+    return returnReduce(occupied, orOp<bool>());
 }
 
 

@@ -45,6 +45,18 @@ Description
       lattice is less dense than the column's sand (the stream leaving
       the slot dilates): at least massFlow spacing/layerMass.
 
+    A layer waits while the sand below the slot has not moved on: when a
+    particle's centre lies within 1.5 diameters of the slot plane (plus the
+    step's advance) over the slot's cross-section, the new layer would be
+    placed into it. The shot's drive then runs ahead of what the chamber
+    can take (the chamber full under the slot at the end of a shot, or
+    the stream slowed in the slot), and the layers it would add are held
+    back (heldLayers, kept over restarts) instead of injected overlapping;
+    the log's "Sand held back at the slot" gives their mass, so that the
+    sand injected plus the sand held back is the drive's.
+    Without this a full slot took new layers on top of resting sand, with
+    overlaps up to 1.97 radii (contactOverlap).
+
     The sand entering displaces air: the part of the next layer that has
     crossed the slot plane (the fraction of the progress past the last
     whole layer) is counted at its lattice sites' cells by
@@ -171,6 +183,10 @@ private:
         scalar stateLayers_;
         scalar stateDistance_;
 
+        //- Layers the drive gave that the slot held back (its sand had not
+        //  moved on), taken off the progress
+        scalar heldLayers_;
+
 
     // Private Member Functions
 
@@ -189,6 +205,10 @@ private:
 
         //- Build the lattice of the slot cross-section
         void makeLattice();
+
+        //- Whether a particle (any processor) lies where the next layer
+        //  would be placed
+        bool slotOccupied() const;
 
 
 public:
