@@ -27,14 +27,15 @@ def clone(case, check, name, settings=()):
     return folder
 
 
-def run_all(folders, check, jobs=2):
-    """Allrun in each folder, `jobs` at a time; stops on a failure."""
+def run_all(folders, check, jobs=2, options=None):
+    """Allrun in each folder (with that folder's options, e.g. a seed),
+    `jobs` at a time; stops on a failure."""
     running = []
-    for folder in folders:
+    for k, folder in enumerate(folders):
         while len([p for _, p in running if p.poll() is None]) >= jobs:
             time.sleep(2)
         running.append((folder, subprocess.Popen(
-            ['./Allrun'], cwd=folder, stdout=subprocess.PIPE,
+            ['./Allrun'] + (list(options[k]) if options else []), cwd=folder, stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT, text=True, errors='replace')))
     for folder, proc in running:
         out, _ = proc.communicate()

@@ -66,6 +66,8 @@ def value(case, dict_file, entry):
                           os.path.join(case, dict_file)], check=True,
                          env=env, stdout=subprocess.PIPE,
                          text=True).stdout.strip()
+    if out.startswith('$') and ' ' not in out:   # a variable: its value
+        return value(case, dict_file, out[1:])
     if out.startswith('('):
         return tuple(float(x) for x in out.strip('()').split())
     return float(out)

@@ -236,10 +236,13 @@ def contact_interval(times, gaps):
 
 
 def get_entry(case, dict_file, entry):
-    """foamDictionary -entry ENTRY -value, as float when it is a number."""
+    """foamDictionary -entry ENTRY -value, as float when it is a number; a
+    value that is a variable ($name) is that top-level entry's value."""
     out = subprocess.run(['foamDictionary', '-entry', entry, '-value',
                           os.path.join(case, dict_file)], check=True,
                          stdout=subprocess.PIPE, text=True).stdout.strip()
+    if out.startswith('$') and ' ' not in out:
+        return get_entry(case, dict_file, out[1:])
     try:
         return float(out)
     except ValueError:

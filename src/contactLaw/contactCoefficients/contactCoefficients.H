@@ -22,8 +22,8 @@ Description
     the default) or only its part normal to the contact normal (tangential:
     no torque against twisting, as LIGGGHTS' rolling_friction cdt); and
     frictionLoad, the load that caps the friction and sets the rolling
-    torque, net (the default: the net normal force) or adhesive (the
-    cohesion adds to it, as in adhesive contact mechanics; frictionLoad.H).
+    torque, adhesive (the default: the cohesion adds to it, as in adhesive
+    contact mechanics) or net (the net normal force; frictionLoad.H).
 
     contactParameters holds the effective quantities of one contact type
     (particle-particle or particle-wall), computed once from the two
@@ -74,7 +74,7 @@ struct contactCoefficients
     double rollingResistance = 0;
     double cohesionEnergy = 0;
     bool rollingSpinTangential = false;  // rollingSpin tangential
-    frictionLoadModel frictionLoad = frictionLoadModel::net;
+    frictionLoadModel frictionLoad = frictionLoadModel::adhesive;
 };
 
 
@@ -148,7 +148,7 @@ struct contactParameters
     double rollingResistance = 0;        // mu_r
     double cohesionEnergy = 0;           // W
     bool rollingSpinTangential = false;  // oppose w_rel without twist
-    frictionLoadModel frictionLoad = frictionLoadModel::net;
+    frictionLoadModel frictionLoad = frictionLoadModel::adhesive;
 
     // Derived once here, not per contact (the kernel's square roots):
     // N_n = normalDampingFactor sqrt(m* sqrt(R* delta)),

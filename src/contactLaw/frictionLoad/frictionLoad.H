@@ -11,9 +11,9 @@ Description
     F_H >= 0 (hertzNormal, dashpot included) and the cohesion -F_c
     (constantCohesion, F_c = 1.5 pi R_min W the pull-off force):
 
-        frictionLoad adhesive:
+        frictionLoad adhesive  (default):
             L = |F_n + 2 F_c| = F_H + F_c,     F_n = F_H - F_c
-        frictionLoad net  (default):
+        frictionLoad net:
             L = |F_n|         = |F_H - F_c|
 
     adhesive is the sliding criterion of adhesive (JKR) contacts: Thornton
@@ -27,15 +27,13 @@ Description
     a tangential force up to 2 mu_s F_c, as Thornton's; in tension
     (0 < F_H < F_c) its strength falls towards mu_s F_c at pull-off.
 
-    net is the literal reading of "the normal force": the same contact at
-    rest holds nothing, and one in tension gains strength from the tension,
-    the reverse of adhesive contact mechanics. It stays the default until
-    the calibration workflow recovers the cohesion under adhesive: with
-    adhesive, its calibration study (sand pile and slump) given data with
-    W = 0.5 J/m^2 hidden names cohesion but stops three reruns short of its
-    minimum (chi-square 3.84 at W = 0.15 against 1.68 at the hidden
-    model), W now trading with mu_r,p-w (correlation -0.7). Without
-    cohesion (W = 0) the two are the same load, F_H.
+    net is the literal reading of "the normal force" (Hovad et al. 2017,
+    eq. 5): the same contact at rest holds nothing, and one in tension
+    gains strength from the tension, the reverse of adhesive contact
+    mechanics; a ring shear test then hardly responds to the friction
+    coefficient once the cohesion is comparable with the clusters' weight
+    (run/calibration/README.md). Kept as an option, to compare with the
+    study's form. Without cohesion (W = 0) the two are the same load, F_H.
 
     The dashpot is part of F_H in both, as in the Coulomb cap of the net
     load; Marshall's F_ne leaves it out. At rest, the criterion the unit

@@ -77,7 +77,7 @@ contactLaw::contactCoefficients Foam::greenSandCoefficients::readContact
 
     // Model choice: the load of the Coulomb cap and the rolling torque
     const word load =
-        dict.getOrDefault<word>("frictionLoad", "net", keyType::LITERAL);
+        dict.getOrDefault<word>("frictionLoad", "adhesive", keyType::LITERAL);
     if (load != "adhesive" && load != "net")
     {
         FatalIOErrorInFunction(dict)

@@ -17,10 +17,10 @@ Description
     the history survives processor boundaries as for the stock models).
 
     frictionLoad is the load of the Coulomb cap and of the rolling torque:
-    net (the default), |F_n|, or adhesive, F_Hertz + F_c = |F_n + 2 F_c|,
-    the cohesion adding to the strength of the contact as in adhesive
-    contact mechanics (Thornton 1991, Marshall 2009; contactLaw/frictionLoad,
-    which says why net is still the default).
+    adhesive (the default), F_Hertz + F_c = |F_n + 2 F_c|, the cohesion
+    adding to the strength of the contact as in adhesive contact mechanics
+    (Thornton 1991, Marshall 2009; contactLaw/frictionLoad), or net, |F_n|,
+    the literal reading of the study's law.
 
     The particle material (youngsModulus, poissonsRatio) is read from the
     cloud's constantProperties, next to rho0.
@@ -47,7 +47,7 @@ Usage
         rollingResistance    0.1;     // mu_r,p-p
         cohesionEnergy       0.05;    // W [J/m^2]
         rollingSpin          relative; // optional: relative | tangential
-        frictionLoad         net;   // optional: net | adhesive
+        frictionLoad         adhesive; // optional: adhesive | net
         rayleighTimeFraction 0.2;     // optional, default 0.2
         overlapWarning       0.05;    // optional: largest delta/R warned
         nSubCycles           20;      // optional, default: from t_R

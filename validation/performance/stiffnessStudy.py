@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+# License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
+"""stiffnessStudy: does the chamber's result depend on the softened modulus?
+
+The chamber's clusters are softened (E = 5 MPa, constant/
+greenSandCoefficients) so that the collision sub-step is long; the impacts
+of the shot then overlap well beyond the few per cent of the radius that
+Hertz's law is written for (the solver's overlap monitor says how far).
+DEM practice accepts a softened modulus where the bulk result is shown
+insensitive to it (Lommen et al. 2014; Paulick et al. 2015). This study
+runs the default chamber (run/disamatic, the air coupled) at E and at
+--factor times E (default 10), --seeds shots each of the vent settings
+--vents (default 3), and reports
+- the pocket masses, their mean and shot-to-shot standard deviation at
+  each modulus, and the change of the mean in standard errors of the
+  difference (the result is insensitive where that is within 2);
+- the sand injected (the shot itself);
+- the largest and the mean contact overlap over radius (overlap.dat);
+- the cost: the solver's CPU time (ExecutionTime) at the stiffer modulus
+  over the softened one's, run for run.
+One chamber after the other, two shots at a time (Allrun). About 50
+minutes with the defaults on this machine.
+
+    validation/performance/stiffnessStudy.py [--factor 10] [--seeds 3]
+        [--vents 3]
+"""
+import argparse
+import math
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..', 'verification'))
+import verification as V  # noqa: E402
+import disamaticVents as D  # noqa: E402
+
+WORK = os.path.join(V.ROOT, 'validation', 'build', 'studies', 'stiffness')
+COEFFS = 'constant/greenSandCoefficients'
+
+
+def execution_time(work, run):
+    log = os.path.join(work, 'runs', run, 'log.sandShotFoam')
+    with open(log) as f:
+        times = re.findall(r'^ExecutionTime = (\S+) s', f.read(), re.M)
+    return float(times[-1])
+
+
+def overlap(work, run):
+    r = D.rows(work, run, 'sandShot', 'overlap.dat')
+    counted = [row for row in r if row[3] > 0]
+    mean = (sum(row[2]*row[3] for row in counted)
+            / max(sum(row[3] for row in counted), 1))
+    return max(row[1] for row in r), mean
+
+
+def stats(values):
+    m = sum(values)/len(values)
+    sd = (math.sqrt(sum((v - m)**2 for v in values)/(len(values) - 1))
+          if len(values) > 1 else 0.0)
+    return m, sd
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--factor', type=float, default=10)
+    ap.add_argument('--seeds', type=int, default=3)
+    ap.add_argument('--vents', default='3')
+    args = ap.parse_args()
+
+    folders = {'E': os.path.join(WORK, 'E'),
+               'stiff': os.path.join(WORK, '%gE' % args.factor)}
+    for f in folders.values():
+        D.setup(f)
+    E = float(V.get_entry(folders['E'], COEFFS, 'sandParticle/youngsModulus'))
+    V.set_entry(folders['stiff'], COEFFS, 'sandParticle/youngsModulus',
+                args.factor*E)
+
+    seeds = ' '.join(str(k) for k in range(args.seeds))
+    # One chamber after the other, each two shots at a time (Allrun)
+    for f in folders.values():
+        p = subprocess.run(
+            ['./Allrun', '-noReport', '-vents', args.vents, '-coupled',
+             '-seed', seeds], cwd=f, stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT, text=True)
+        if p.returncode:
+            sys.stdout.write(p.stdout[-4000:])
+            raise SystemExit('stiffnessStudy: Allrun failed')
+
+    settings = [int(s) for s in args.vents.split()]
+    print('\nThe chamber at E = %g Pa and %g E, %d shots a setting'
+          % (E, args.factor, args.seeds))
+    for s in settings:
+        runs = [D.name(s, True, k) for k in range(args.seeds)]
+        res = {}
+        for key, f in folders.items():
+            res[key] = dict(
+                pockets=[D.pockets(f, r) for r in runs],
+                injected=[D.injected(f, r) for r in runs],
+                overlap=[overlap(f, r) for r in runs],
+                cpu=[execution_time(f, r) for r in runs])
+        print('\nsetting %d' % s)
+        print('| | E | %g E | change / standard error |' % args.factor)
+        print('|---|---|---|---|')
+        for pocket in ('lower', 'upper'):
+            a = stats([1e3*p[pocket] for p in res['E']['pockets']])
+            b = stats([1e3*p[pocket] for p in res['stiff']['pockets']])
+            se = math.sqrt((a[1]**2 + b[1]**2)/args.seeds)
+            print('| %s pocket [g] | %.2f +- %.2f | %.2f +- %.2f | %+.1f |'
+                  % (pocket, a[0], a[1], b[0], b[1],
+                     (b[0] - a[0])/se if se > 0 else float('nan')))
+        a = stats([1e3*v for v in res['E']['injected']])
+        b = stats([1e3*v for v in res['stiff']['injected']])
+        se = math.sqrt((a[1]**2 + b[1]**2)/args.seeds)
+        print('| sand injected [g] | %.1f +- %.1f | %.1f +- %.1f | %+.1f |'
+              % (a[0], a[1], b[0], b[1],
+                 (b[0] - a[0])/se if se > 0 else float('nan')))
+        for i, what in ((0, 'largest'), (1, 'mean')):
+            print('| %s overlap/radius | %.3f | %.3f | |'
+                  % (what, max(o[i] for o in res['E']['overlap']),
+                     max(o[i] for o in res['stiff']['overlap'])))
+        ratio = [b/a for a, b in zip(res['E']['cpu'], res['stiff']['cpu'])]
+        print('| solver CPU time [s] | %.0f | %.0f | %.2f times |'
+              % (stats(res['E']['cpu'])[0], stats(res['stiff']['cpu'])[0],
+                 sum(ratio)/len(ratio)))
+
+
+if __name__ == '__main__':
+    main()
