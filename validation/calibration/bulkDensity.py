@@ -10,9 +10,10 @@ lie in it over its volume, averaged over the last 0.05 s). Checks, against
 the green sand's measured loose bulk density (bulkDensity in
 constant/greenSandCoefficients, the reference):
 - each fill's bulk density within 3 % of it (the two fills differ by
-  about 0.5 %; a 3 % miss is a solid fraction off by 0.016, what a change
-  of friction or cohesion does to the packing, so a coefficient change
-  that needs the rule applied again fails here);
+  about 2 %, solid fractions 0.516 and 0.526; a 3 % miss is a solid
+  fraction off by 0.016, what a change of the contact law does to the
+  packing: the adhesive friction load took it from 0.535 to 0.520, so a
+  change that needs the rule applied again fails here);
 - the chamber's and the twins' coefficient files carry the same
   bulkDensity and clusterDensity as the fill test's, so that pocket
   masses and the twins' loads are grams of this green sand.

@@ -21,9 +21,9 @@ others at the case's values, and checks:
   side walls, the held lid) balance over each stage to within 5 % of the
   lid's: the sand's angular momentum is steady, and every contact's
   reaction reached its wall (Newton's third law).
-The threshold is about half the change measured on 2026-12-19 with the
-clusters of the fill test (1680 kg/m^3) and frictionLoad adhesive: 0.334
-to 0.389 over two fills a value (one fill: 0.053); a stage's tau scatters
+The threshold is about half the change measured on 2026-12-19 with
+clusters of 1680 kg/m^3 (now 1730) and frictionLoad adhesive: 0.334 to
+0.389 over two fills a value (one fill: 0.053); a stage's tau scatters
 by some 20-40 Pa from run to run (README of run/calibration), so one fill a
 value did not separate the two reliably. That the test responds this
 weakly to mu_s,p-p is the open part of its design (it shears at an
