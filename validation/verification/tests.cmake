@@ -5,9 +5,17 @@
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
+# The long bed checks (settlingBed, fluidisedBed) run on the fast engine
+# only, below: on pairCollision they take 550 s and 1100-1500 s of the
+# suite's two cores, and add nothing the suite lacks. engines.py runs the
+# settling bed on both engines side by side through its contact phase and
+# requires the same masses and energies; the air-sand coupling (drag, void
+# fraction, momentum source) lives in the cloud, not in the collision
+# engine, and coupledShot checks it on both engines. Run by hand:
+#   python3 validation/verification/fluidisedBed.py
+foreach(check normalImpact obliqueImpact rolling cohesion
         badInput restart parallel terminalSpeed ventFlow packedBed
-        coupledShot ventBadInput fluidisedBed disamaticVents engines ventWall)
+        coupledShot ventBadInput disamaticVents engines ventWall)
     add_test(NAME verification.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
@@ -31,13 +39,11 @@ set_tests_properties(verification.greenSandFast.parallel
     verification.greenSandFast.coupledShot PROPERTIES PROCESSORS 2)
 
 # The long checks first, so that ctest -j2 runs them side by side
-set_tests_properties(verification.fluidisedBed PROPERTIES COST 300)
 # disamaticVents: 12 shots of the default chamber and 2 at the test size,
 # two to four at a time: it takes both cores, so that ctest runs nothing
-# beside it (beside it, fluidisedBed once took 1200 s instead of 300)
+# beside it
 set_tests_properties(verification.disamaticVents PROPERTIES COST 1200
     TIMEOUT 3600 PROCESSORS 2)
 set_tests_properties(verification.parallel PROPERTIES PROCESSORS 2)
-set_tests_properties(verification.settlingBed PROPERTIES COST 200)
 set_tests_properties(verification.coupledShot PROPERTIES COST 100)
 set_tests_properties(verification.parallel PROPERTIES COST 50)
