@@ -67,7 +67,11 @@ Usage
     \endverbatim
 
 SourceFiles
-    GreenSandFast.C
+    GreenSandFast.C             constructors, the fluid step (advance)
+    GreenSandFastWalls.C        wall faces: bins, velocities
+    GreenSandFastHalo.C         images lent to other processors, cyclic ghosts
+    GreenSandFastNeighbours.C   the Verlet list and its pair histories
+    GreenSandFastContacts.C     contact forces of a sub-step, collision records
 
 \*---------------------------------------------------------------------------*/
 
@@ -289,6 +293,52 @@ private:
             const bool last
         );
 
+        //- Gather the parcels into the arrays, with the air's force on
+        //  each held over the fluid step and the smallest Rayleigh time;
+        //  true when they are the last step's particles in its order (the
+        //  neighbour list holds)
+        template<class TrackCloudType>
+        bool gather
+        (
+            TrackCloudType& cloud,
+            typename parcelType::trackingData& td,
+            const scalar deltaT,
+            scalar& minRayleighTime
+        );
+
+        //- Sub-step s of nSub, of length h, at time t, on the arrays:
+        //  half kick, drift (the list rebuilt when a particle has moved
+        //  half the skin), contact forces, half kick
+        void subStep
+        (
+            const integrationScheme& integrator,
+            const scalar t,
+            const scalar h,
+            const label s,
+            const label nSub
+        );
+
+        //- The arrays back to the parcels, the air's momentum source into
+        //  the cells of the start of the step, and each parcel the
+        //  velocity that lands it where the arrays have it
+        template<class TrackCloudType>
+        void scatter(TrackCloudType& cloud, const scalar deltaT);
+
+        //- Track the parcels once through the mesh (patch interactions,
+        //  vents, processor transfers), the air's forces off
+        template<class TrackCloudType>
+        void track
+        (
+            TrackCloudType& cloud,
+            typename parcelType::trackingData& td,
+            const scalar deltaT
+        );
+
+        //- Each parcel's own velocity back after the tracking, also to
+        //  those that changed processor
+        template<class TrackCloudType>
+        void restoreVelocities(TrackCloudType& cloud);
+
         //- Whether a wall touched particle i at sub-step s or later: then
         //  its records may hold wall entries the next update drops
         bool wallTouchedSince(const label i, const label s) const
@@ -358,6 +408,10 @@ public:
 
 #ifdef NoRepository
     #include "GreenSandFast.C"
+    #include "GreenSandFastWalls.C"
+    #include "GreenSandFastHalo.C"
+    #include "GreenSandFastNeighbours.C"
+    #include "GreenSandFastContacts.C"
 #endif
 
 #endif

@@ -1,0 +1,369 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+    License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
+
+Description
+    GreenSandFast: the contact forces of a sub-step, pairs in batches through the kernel
+    (greenSandContactBatch) and walls one by one, and the histories written
+    back as collision records.
+    Included by GreenSandFast.H (template definitions).
+\*---------------------------------------------------------------------------*/
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::contactForces
+(
+    const scalar t,
+    const scalar h,
+    const label s,
+    const bool last
+)
+{
+    using contactLaw::vec3;
+
+    const label n = nReal_;
+    const contactLaw::contactParameters& params = pair_.parameters();
+
+    std::fill(F_.begin(), F_.end(), vec3());
+    std::fill(T_.begin(), T_.end(), vec3());
+
+    // The spins of this sub-step, once for every pair
+    const label nAll = label(x_.size());
+    W_.resize(nAll);
+    for (label i = 0; i < nAll; ++i)
+    {
+        W_[i] = invI_[i]*L_[i];
+    }
+
+    // Particle-particle: the touching pairs of the list gathered a block at
+    // a time, the law on the block side by side (greenSandContactBatch),
+    // then the forces summed into the particles in the list's order, so
+    // each particle's sum is the one a pair-by-pair loop makes
+    contactLaw::contactBatch<contactBatchSize> batch;
+    label pairOf[contactBatchSize];
+    label firstOf[contactBatchSize];
+    int m = 0;
+    contactOverlap& overlap = pair_.overlap();
+
+    auto flush = [&]()
+    {
+        contactLaw::greenSandContactBatch(batch, params, h, m);
+        for (int c = 0; c < m; ++c)
+        {
+            overlap.add(batch.overlapRatio[c]);
+            const label k = pairOf[c];
+            const label i = firstOf[c];
+            const label j = nbr_[k];
+            history_[k] = batch.history(c);
+            const vec3 force = batch.forceOnI(c);
+            F_[i] = F_[i] + force;
+            T_[i] = T_[i] + batch.torqueOnI(c);
+            if (j < n)
+            {
+                // An image's own particle gets its share from its own pair
+                F_[j] = F_[j] - force;
+                T_[j] = T_[j] + batch.torqueOnJ(c);
+            }
+        }
+        m = 0;
+    };
+
+    for (label i = 0; i < n; ++i)
+    {
+        const label k0 = nbrStart_[i];
+        const label k1 = nbrStart_[i + 1];
+        if (k0 == k1)
+        {
+            continue;
+        }
+        const vec3 xi = x_[i];
+        const vec3 Ui = U_[i];
+        const vec3 Wi = W_[i];
+        const double ri = r_[i];
+        for (label k = k0; k < k1; ++k)
+        {
+            const label j = nbr_[k];
+            const vec3 d = xi - x_[j];
+            const double touch = ri + r_[j];
+            const double dSqr = dot(d, d);
+            // Apart, or at one centre (no normal): no contact
+            if (dSqr >= touch*touch || dSqr <= 0)
+            {
+                history_[k] = vec3();
+                continue;
+            }
+
+            batch.set
+            (
+                m, d, Ui - U_[j], Wi, W_[j], ri, r_[j], pairConstants_[k],
+                history_[k]
+            );
+            pairOf[m] = k;
+            firstOf[m] = i;
+            if (++m == contactBatchSize)
+            {
+                flush();
+            }
+        }
+    }
+    if (m > 0)
+    {
+        flush();
+    }
+
+    auto bodyOf = [&](const label i)
+    {
+        contactLaw::body b;
+        b.position = x_[i];
+        b.velocity = U_[i];
+        b.omega = W_[i];
+        b.radius = r_[i];
+        b.mass = m_[i];
+        return b;
+    };
+
+    // Particle-wall: mesh sites as PairCollision classifies them, and the
+    // walls given by formula, all through greenSandWall
+    const bool analytic = wall_.analyticWallSets().size() > 0;
+
+    // As OpenFOAM's PairCollision
+    const scalar cosPhiMinFlatWall = 1 - SMALL;
+    const scalar flatWallDuplicateExclusion = Foam::sqrt(1 - cosPhiMinFlatWall);
+
+    DynamicList<point> flatPoints, otherPoints, sharpPoints;
+    DynamicList<vector> flatU, otherU, sharpU;
+    DynamicList<label> flatPatch, otherPatch, sharpPatch;
+    DynamicList<scalar> flatExclusion, otherDistances, sharpExclusion;
+
+    auto duplicate = [](const UList<point>& list, const point& x,
+        const UList<scalar>& tolSqr)
+    {
+        forAll(list, i)
+        {
+            if (magSqr(list[i] - x) < tolSqr[i]) return true;
+        }
+        return false;
+    };
+
+    for (label i = 0; i < n; ++i)
+    {
+        const label w0 = wallCandidateStart_[i];
+        const label w1 = wallCandidateStart_[i + 1];
+        if (w0 == w1 && !analytic)
+        {
+            if (!last && wallTouchedSince(i, s - 1))
+            {
+                // Drop the records no contact touched, as after a
+                // pairCollision sub-step
+                parcels_[i]->collisionRecords().update();
+            }
+            continue;
+        }
+
+        const point pos(toFoam(x_[i]));
+        const scalar r = r_[i];
+        flatPoints.clear(); flatU.clear(); flatExclusion.clear();
+        otherPoints.clear(); otherU.clear(); otherDistances.clear();
+        sharpPoints.clear(); sharpU.clear(); sharpExclusion.clear();
+        flatPatch.clear(); otherPatch.clear(); sharpPatch.clear();
+
+        for (label q = w0; q < w1; ++q)
+        {
+            const label w = wallCandidates_[q];
+            // Apart from the face's plane by a radius: no contact
+            const vector& normal = wallNormal_[w];
+            const scalar height = (pos - wallCentre_[w]) & normal;
+            if (mag(height) >= r)
+            {
+                continue;
+            }
+
+            // A lower bound on the distance to any point of the face, from
+            // the circle round its points (radius) and how far they stand
+            // off its plane: beyond a radius, no contact. Most faces beside
+            // the one under a particle go here rather than to nearestPoint
+            // below. The margin (1e-6) leaves every face near the bound to
+            // the exact test, so the contacts are unchanged
+            {
+                const vector inPlane(pos - wallCentre_[w] - height*normal);
+                const scalar across = max(mag(inPlane) - wallRadius_[w], 0);
+                const scalar off = max(mag(height) - wallOffPlane_[w], 0);
+                if (sqr(across) + sqr(off) > sqr(r)*(1 + 1e-6))
+                {
+                    continue;
+                }
+            }
+
+            const face& f = wallLocalFace_[w];
+            const pointField& points = wallPoints_[w];
+
+            // A planar face: the projection, when inside every edge, is
+            // the nearest point; else (an edge or corner) OpenFOAM's
+            pointHit nearest(false, pos, GREAT, false);
+            bool inside = wallPlanar_[w];
+            const point projection(pos - height*normal);
+            for (label e = 0; inside && e < f.size(); ++e)
+            {
+                const point& a = points[f[e]];
+                const point& b = points[f.nextLabel(e)];
+                inside = (((b - a) ^ (projection - a)) & normal) >= 0;
+            }
+            if (inside)
+            {
+                nearest = pointHit(true, projection, mag(height), false);
+            }
+            else
+            {
+                nearest = f.nearestPoint(pos, points);
+            }
+            if (nearest.distance() >= r)
+            {
+                continue;
+            }
+            const point& nearPt = nearest.rawPoint();
+            const vector toWall(normalised(nearPt - pos));
+            const scalar alignment = normal & toWall;
+            const vector& Uw = wallU_[w];
+
+            if (alignment > cosPhiMinFlatWall)
+            {
+                bool dup = false;
+                forAll(flatPoints, q)
+                {
+                    if
+                    (
+                        magSqr(flatPoints[q] - nearPt)
+                      < sqr(r*flatWallDuplicateExclusion)
+                    )
+                    {
+                        dup = true;
+                        break;
+                    }
+                }
+                if (!dup)
+                {
+                    flatPoints.append(nearPt);
+                    flatU.append(Uw);
+                    flatPatch.append(wallCoefficientPatch_[w]);
+                    flatExclusion.append(sqr(r) - sqr(nearest.distance()));
+                }
+            }
+            else
+            {
+                otherPoints.append(nearPt);
+                otherU.append(Uw);
+                otherPatch.append(wallCoefficientPatch_[w]);
+                otherDistances.append(nearest.distance());
+            }
+        }
+
+        if (otherPoints.size())
+        {
+            // Nearest first, so that a group gathers around its closest
+            const labelList order(sortedOrder(otherDistances));
+            for (const label q : order)
+            {
+                const point& otherPt = otherPoints[q];
+                if
+                (
+                    !duplicate(flatPoints, otherPt, flatExclusion)
+                 && !duplicate(sharpPoints, otherPt, sharpExclusion)
+                )
+                {
+                    sharpPoints.append(otherPt);
+                    sharpU.append(otherU[q]);
+                    sharpPatch.append(otherPatch[q]);
+                    sharpExclusion.append(sqr(r) - sqr(otherDistances[q]));
+                }
+            }
+        }
+
+        if (flatPoints.size() || sharpPoints.size() || analytic)
+        {
+            vector force, torque;
+            wall_.evaluateSites
+            (
+                *parcels_[i],
+                bodyOf(i),
+                flatPoints,
+                flatU,
+                flatPatch,
+                sharpPoints,
+                sharpU,
+                sharpPatch,
+                t,
+                h,
+                force,
+                torque
+            );
+            F_[i] = F_[i] + toContact(force);
+            T_[i] = T_[i] + toContact(torque);
+            wallTouched_[i] = s;
+        }
+
+        if (!last && wallTouchedSince(i, s - 1))
+        {
+            parcels_[i]->collisionRecords().update();
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::writeRecords
+(
+    const bool pairHistories,
+    const label nSub
+)
+{
+    const label n = nReal_;
+    for (label i = 0; pairHistories && i < n; ++i)
+    {
+        parcelType& pi = *parcels_[i];
+        for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
+        {
+            const contactLaw::vec3& h = history_[k];
+            if (h.x == 0 && h.y == 0 && h.z == 0)
+            {
+                continue;
+            }
+            const label j = nbr_[k];
+            pi.collisionRecords().matchPairRecord
+            (
+                origProc_[j],
+                origId_[j]
+            ).collisionData() = toFoam(h);
+            if (j >= n)
+            {
+                // With an image: its particle keeps its own pair's record
+                continue;
+            }
+            parcelType& pj = *parcels_[j];
+            pj.collisionRecords().matchPairRecord
+            (
+                pi.origProc(),
+                pi.origId()
+            ).collisionData() = -toFoam(h);
+        }
+    }
+
+    // As after a pairCollision sub-step: what no contact touched goes.
+    // Between write times the pair histories live in the list, not in the
+    // records (nothing reads those until the next write time rewrites
+    // them), so only the wall records need it: those of the particles a
+    // wall touched in the last two sub-steps (the others were dropped at
+    // the sub-step after their last touch). With every parcel refreshed,
+    // CollisionRecordList::update took 1.9 % of a 2 mm chamber shot's
+    // samples, 1.3 % now
+    for (label i = 0; i < n; ++i)
+    {
+        if (pairHistories || wallTouchedSince(i, nSub - 1))
+        {
+            parcels_[i]->collisionRecords().update();
+        }
+    }
+}
+
+
+// ************************************************************************* //

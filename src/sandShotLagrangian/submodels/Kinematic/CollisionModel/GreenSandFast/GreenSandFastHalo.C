@@ -1,0 +1,250 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+    License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
+
+Description
+    GreenSandFast: the halo: particles within reach of another processor lent as images
+    (Pstream), and the ghosts across cyclic patches.
+    Included by GreenSandFast.H (template definitions).
+\*---------------------------------------------------------------------------*/
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::exchangeHalo(const double reach)
+{
+    using contactLaw::vec3;
+
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+
+    const label nProcs = Pstream::nProcs();
+    haloSent_.assign(nProcs, std::vector<label>());
+    haloStart_.assign(nProcs, 0);
+    haloSize_.assign(nProcs, 0);
+
+    // Within reach of a processor's box, with a diameter's margin for its
+    // particles that have left its mesh by a little within the fluid step
+    const scalar margin = reach + maxInteractionDistance_;
+
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        const point lo(procBoxes_[proc].min() - margin*vector::one);
+        const point hi(procBoxes_[proc].max() + margin*vector::one);
+        DynamicList<label> ids;
+        DynamicList<scalar> scalars;
+        DynamicList<vector> vectors;
+        for (label i = 0; i < nReal_; ++i)
+        {
+            const vec3& x = x_[i];
+            if
+            (
+                x.x < lo.x() || x.y < lo.y() || x.z < lo.z()
+             || x.x > hi.x() || x.y > hi.y() || x.z > hi.z()
+            )
+            {
+                continue;
+            }
+            haloSent_[proc].push_back(i);
+            ids.append(origProc_[i]);
+            ids.append(origId_[i]);
+            scalars.append(r_[i]);
+            scalars.append(m_[i]);
+            scalars.append(invI_[i]);
+            vectors.append(toFoam(x_[i]));
+            vectors.append(toFoam(U_[i]));
+            vectors.append(toFoam(L_[i]));
+        }
+        UOPstream toProc(proc, buffers);
+        toProc << labelList(ids) << scalarField(scalars)
+            << vectorField(vectors);
+    }
+    buffers.finishedSends();
+
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        UIPstream fromProc(proc, buffers);
+        const labelList ids(fromProc);
+        const scalarField scalars(fromProc);
+        const vectorField vectors(fromProc);
+        const label count = ids.size()/2;
+        const label start = label(x_.size());
+        haloStart_[proc] = start;
+        haloSize_[proc] = count;
+        const label n = start + count;
+        resizeEntries(n);
+        for (label q = 0; q < count; ++q)
+        {
+            const label g = start + q;
+            origProc_[g] = ids[2*q];
+            origId_[g] = ids[2*q + 1];
+            r_[g] = scalars[3*q];
+            m_[g] = scalars[3*q + 1];
+            invI_[g] = scalars[3*q + 2];
+            x_[g] = toContact(vectors[3*q]);
+            U_[g] = toContact(vectors[3*q + 1]);
+            L_[g] = toContact(vectors[3*q + 2]);
+            realOf_[g] = -1;
+            shift_[g] = vec3();
+            // Its parcel's identity: the same at every rebuild
+            identity_[g] =
+                (int64_t(1) << 62)
+              | (int64_t(origProc_[g]) << 40) | int64_t(origId_[g]);
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::updateHalo()
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+
+    const label nProcs = Pstream::nProcs();
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        const std::vector<label>& sent = haloSent_[proc];
+        vectorField vectors(3*label(sent.size()));
+        for (label q = 0; q < label(sent.size()); ++q)
+        {
+            vectors[3*q] = toFoam(x_[sent[q]]);
+            vectors[3*q + 1] = toFoam(U_[sent[q]]);
+            vectors[3*q + 2] = toFoam(L_[sent[q]]);
+        }
+        UOPstream toProc(proc, buffers);
+        toProc << vectors;
+    }
+    buffers.finishedSends();
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        UIPstream fromProc(proc, buffers);
+        const vectorField vectors(fromProc);
+        const label start = haloStart_[proc];
+        for (label q = 0; q < haloSize_[proc]; ++q)
+        {
+            x_[start + q] = toContact(vectors[3*q]);
+            U_[start + q] = toContact(vectors[3*q + 1]);
+            L_[start + q] = toContact(vectors[3*q + 2]);
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::findCyclics()
+{
+    const polyMesh& mesh = this->owner().mesh();
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (!isA<cyclicPolyPatch>(patch) || patch.empty())
+        {
+            continue;
+        }
+        const cyclicPolyPatch& cyclic = refCast<const cyclicPolyPatch>(patch);
+        const cyclicPolyPatch& other = cyclic.neighbPatch();
+        const vector normal(normalised(patch.faceAreas()[0]));
+        bool planar = cyclic.parallel();
+        forAll(patch, facei)
+        {
+            planar = planar
+             && (vector(normalised(patch.faceAreas()[facei])) & normal)
+              > 1 - 1e-9;
+        }
+        if (!planar)
+        {
+            FatalIOErrorInFunction(this->coeffDict())
+                << typeName << " takes planar, translational cyclic patches;"
+                << " patch " << patch.name() << " is not (use pairCollision"
+                << " in " << this->dict().name() << ')' << nl
+                << exit(FatalIOError);
+        }
+        cyclicPoint_.push_back(patch.faceCentres()[0]);
+        cyclicNormal_.push_back(normal);
+        cyclicShift_.push_back
+        (
+            other.faceCentres()[0] - patch.faceCentres()[0]
+        );
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::buildGhosts(const double reach)
+{
+    using contactLaw::vec3;
+
+    const label nPeriodic = label(cyclicPoint_.size());
+    resizeEntries(nReal_);
+    for (label i = 0; i < nReal_; ++i)
+    {
+        realOf_[i] = i;
+        shift_[i] = vec3();
+        identity_[i] = i;
+    }
+
+    // Patch by patch over reals and the images so far: a particle in a
+    // corner of two periodic directions gets the diagonal image too
+    for (label c = 0; c < nPeriodic; ++c)
+    {
+        const vec3 point = toContact(cyclicPoint_[c]);
+        const vec3 normal = toContact(cyclicNormal_[c]);
+        const vec3 shift = toContact(cyclicShift_[c]);
+        const label n = label(x_.size());
+        for (label i = 0; i < n; ++i)
+        {
+            const double inside = dot(point - x_[i], normal);
+            if (inside < 0 || inside >= reach)
+            {
+                continue;
+            }
+            const label g = label(x_.size());
+            resizeEntries(g + 1);
+            const label real = realOf_[i];
+            realOf_[g] = real;
+            shift_[g] = shift_[i] + shift;
+            identity_[g] =
+                real + (((identity_[i] >> 32)*(nPeriodic + 1) + c + 1) << 32);
+            origProc_[g] = origProc_[real];
+            origId_[g] = origId_[real];
+            r_[g] = r_[real];
+            m_[g] = m_[real];
+            invI_[g] = invI_[real];
+            x_[g] = x_[real] + shift_[g];
+            U_[g] = U_[real];
+            L_[g] = L_[real];
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::moveGhosts()
+{
+    const label n = label(x_.size());
+    for (label g = nReal_; g < n; ++g)
+    {
+        // Periodic images only: another processor's (-1) come by updateHalo
+        const label real = realOf_[g];
+        if (real < 0)
+        {
+            continue;
+        }
+        x_[g] = x_[real] + shift_[g];
+        U_[g] = U_[real];
+        L_[g] = L_[real];
+    }
+}
+
+
+// ************************************************************************* //

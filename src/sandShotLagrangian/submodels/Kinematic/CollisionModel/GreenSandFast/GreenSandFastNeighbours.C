@@ -1,0 +1,309 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+    License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
+
+Description
+    GreenSandFast: the Verlet neighbour list: built on a cell grid with a skin, the
+    pairs' tangential histories carried over by origProc and origId.
+    Included by GreenSandFast.H (template definitions).
+\*---------------------------------------------------------------------------*/
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::resizeEntries(const label n)
+{
+    x_.resize(n); U_.resize(n); L_.resize(n); F_.resize(n); T_.resize(n);
+    r_.resize(n); m_.resize(n); invI_.resize(n);
+    realOf_.resize(n); shift_.resize(n); identity_.resize(n);
+    origProc_.resize(n); origId_.resize(n);
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::buildNeighbours
+(
+    const historySource source
+)
+{
+    using contactLaw::vec3;
+
+    double rMax = 0;
+    for (label i = 0; i < nReal_; ++i)
+    {
+        rMax = std::max(rMax, r_[i]);
+    }
+
+    // The images of this build; the old list's entries are matched by
+    // identity, as the images are numbered anew
+    if (Pstream::parRun())
+    {
+        reduce(rMax, maxOp<double>());
+    }
+    const std::vector<int64_t> oldIdentity(identity_);
+
+    // The last fluid step's particles by (origProc, origId): the real ones'
+    // rows of the list not yet rebuilt
+    std::unordered_map<uint64_t, label> lastRow;
+    if (source == historySource::lastStep)
+    {
+        const label nLast = label(nbrStart_.size()) - 1;
+        lastRow.reserve(nLast);
+        for (label i = 0; i < nLast; ++i)
+        {
+            lastRow[identityKey(lastOrigProc_[i], lastOrigId_[i])] = i;
+        }
+    }
+    buildGhosts(2*rMax + skin_);
+    exchangeHalo(2*rMax + skin_);
+    const label n = label(x_.size());
+
+    // Uniform grid of cells at least one cut-off wide over the particles
+    vec3 lo = n ? x_[0] : vec3();
+    vec3 hi = lo;
+    for (label i = 0; i < n; ++i)
+    {
+        lo = vec3(std::min(lo.x, x_[i].x), std::min(lo.y, x_[i].y),
+            std::min(lo.z, x_[i].z));
+        hi = vec3(std::max(hi.x, x_[i].x), std::max(hi.y, x_[i].y),
+            std::max(hi.z, x_[i].z));
+    }
+    double cell = 2*rMax + skin_;
+    auto count = [&](double c, double extent)
+    {
+        return label(extent/c) + 1;
+    };
+    label nx = count(cell, hi.x - lo.x);
+    label ny = count(cell, hi.y - lo.y);
+    label nz = count(cell, hi.z - lo.z);
+    while (double(nx)*ny*nz > 8.0*n + 64)
+    {
+        // A dilute cloud: fewer, larger cells
+        cell *= 1.26;
+        nx = count(cell, hi.x - lo.x);
+        ny = count(cell, hi.y - lo.y);
+        nz = count(cell, hi.z - lo.z);
+    }
+
+    std::vector<label> cellOf(n);
+    std::vector<label> cellStart(nx*ny*nz + 1, 0);
+    for (label i = 0; i < n; ++i)
+    {
+        const label ci = label((x_[i].x - lo.x)/cell);
+        const label cj = label((x_[i].y - lo.y)/cell);
+        const label ck = label((x_[i].z - lo.z)/cell);
+        cellOf[i] = ci + nx*(cj + ny*ck);
+        ++cellStart[cellOf[i] + 1];
+    }
+    for (label c = 0; c < nx*ny*nz; ++c)
+    {
+        cellStart[c + 1] += cellStart[c];
+    }
+    // The particles by cell, with a copy of their positions and radii in
+    // that order: the search below reads these in runs, not at random
+    std::vector<label> cellItems(n);
+    std::vector<vec3> cellX(n);
+    std::vector<double> cellR(n);
+    {
+        std::vector<label> fill(cellStart.begin(), cellStart.end() - 1);
+        for (label i = 0; i < n; ++i)
+        {
+            const label q = fill[cellOf[i]]++;
+            cellItems[q] = i;
+            cellX[q] = x_[i];
+            cellR[q] = r_[i];
+        }
+    }
+
+    // The most particles one row of three cells holds: a bound on the
+    // candidates a particle adds to the list before they are tested
+    label rowMax = 0;
+    for (label c = 0; c < nx*ny*nz; ++c)
+    {
+        const label c0 = c - (c % nx > 0);
+        const label c1 = c + (c % nx < nx - 1);
+        rowMax = std::max(rowMax, cellStart[c1 + 1] - cellStart[c0]);
+    }
+
+    std::vector<label> start(nReal_ + 1, 0);
+    // The histories zeroed once, beside the list (each slot serves one
+    // pair, so a pair with no history carried over keeps its zero)
+    std::vector<label> nbr(nbr_.size() + n + 9*rowMax);
+    std::vector<vec3> history(nbr.size());
+    label nPairs = 0;
+
+    for (label i = 0; i < nReal_; ++i)
+    {
+        if (nPairs + 9*rowMax > label(nbr.size()))
+        {
+            nbr.resize(2*nbr.size() + 9*rowMax);
+            history.resize(nbr.size());
+        }
+
+        const vec3 xi = x_[i];
+        const double ri = r_[i];
+        const label c = cellOf[i];
+        const label ci = c % nx;
+        const label cj = (c/nx) % ny;
+        const label ck = c/(nx*ny);
+        const label i0 = std::max(ci - 1, label(0));
+        const label i1 = std::min(ci + 1, nx - 1);
+
+        for (label dk = -1; dk <= 1; ++dk)
+        {
+            const label k = ck + dk;
+            if (k < 0 || k >= nz) continue;
+            for (label dj = -1; dj <= 1; ++dj)
+            {
+                const label j = cj + dj;
+                if (j < 0 || j >= ny) continue;
+
+                // The row's three cells are one run of the cell list. Each
+                // candidate is written, and kept (the count moves on) if it
+                // is listed: no branch on the test, whose outcome a
+                // processor cannot guess
+                const label row = nx*(j + ny*k);
+                const label q1 = cellStart[i1 + row + 1];
+                for (label q = cellStart[i0 + row]; q < q1; ++q)
+                {
+                    const label other = cellItems[q];
+                    const vec3 d = xi - cellX[q];
+                    const double reach = ri + cellR[q] + skin_;
+                    nbr[nPairs] = other;
+                    nPairs += (other > i) & (dot(d, d) < reach*reach);
+                }
+            }
+        }
+        start[i + 1] = nPairs;
+
+        // Carry the histories over: the rows are short, the search is per
+        // rebuild, not per pair and sub-step
+        if (source == historySource::records)
+        {
+            const auto& records = parcels_[i]->collisionRecords().pairRecords();
+            if (records.size())
+            {
+                for (label k = start[i]; k < start[i + 1]; ++k)
+                {
+                    const label j = nbr[k];
+                    for (const auto& rec : records)
+                    {
+                        if
+                        (
+                            rec.origIdOfOther() == origId_[j]
+                         && rec.origProcOfOther() == origProc_[j]
+                        )
+                        {
+                            history[k] = toContact(rec.collisionData());
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+        else if (source == historySource::subStep)
+        {
+            for (label k = start[i]; k < start[i + 1]; ++k)
+            {
+                for (label q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+                {
+                    if (oldIdentity[nbr_[q]] == identity_[nbr[k]])
+                    {
+                        history[k] = history_[q];
+                        break;
+                    }
+                }
+            }
+        }
+        else
+        {
+            // The pair was listed from either end (a particle that came in
+            // from another processor is numbered after those already here;
+            // an image goes by its particle's origProc and origId)
+            auto lastHistory = [&](const label a, const label b, vec3& h)
+            {
+                const auto iter =
+                    lastRow.find(identityKey(origProc_[a], origId_[a]));
+                if (iter == lastRow.end()) return false;
+                const label row = iter->second;
+                for (label q = nbrStart_[row]; q < nbrStart_[row + 1]; ++q)
+                {
+                    const label other = nbr_[q];
+                    if
+                    (
+                        lastOrigId_[other] == origId_[b]
+                     && lastOrigProc_[other] == origProc_[b]
+                    )
+                    {
+                        h = history_[q];
+                        return true;
+                    }
+                }
+                return false;
+            };
+            for (label k = start[i]; k < start[i + 1]; ++k)
+            {
+                const label j = nbr[k];
+                vec3 h;
+                if (lastHistory(i, j, h))
+                {
+                    history[k] = h;
+                }
+                else if (lastHistory(j, i, h))
+                {
+                    history[k] = -h;
+                }
+            }
+        }
+    }
+
+    nbr.resize(nPairs);
+    history.resize(nPairs);
+    nbrStart_.swap(start);
+    nbr_.swap(nbr);
+    history_.swap(history);
+
+    // The same expressions as pairGeometry's own, once a rebuild
+    auto massBody = [&](const label i)
+    {
+        contactLaw::body b;
+        b.radius = r_[i];
+        b.mass = m_[i];
+        return b;
+    };
+    pairConstants_.resize(nbr_.size());
+    for (label i = 0; i < nReal_; ++i)
+    {
+        const contactLaw::body bi = massBody(i);
+        for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
+        {
+            pairConstants_[k] =
+                contactLaw::pairConstantsOf(bi, massBody(nbr_[k]));
+        }
+    }
+
+    xBuild_.assign(x_.begin(), x_.begin() + nReal_);
+    wallCandidateStart_.assign(nReal_ + 1, 0);
+    wallCandidates_.clear();
+    for (label i = 0; i < nReal_; ++i)
+    {
+        const label bin = wallBin(toFoam(x_[i]));
+        const auto iter =
+            bin < 0 ? wallBinFaces_.end() : wallBinFaces_.find(bin);
+        if (iter != wallBinFaces_.end())
+        {
+            wallCandidates_.insert
+            (
+                wallCandidates_.end(),
+                iter->second.begin(),
+                iter->second.end()
+            );
+        }
+        wallCandidateStart_[i + 1] = label(wallCandidates_.size());
+    }
+
+    ++rebuilds_;
+}
+
+
+// ************************************************************************* //
