@@ -76,28 +76,28 @@ TEST(levenbergMarquardt, recoversAnalyticModelWithBroyden)
         df::Vector xj = x; xj(j) += 0.05;
         J.col(j) = (residual(xj) - r)/0.05;
     }
-    double lambda = 1e-2;
-    int reruns = 0;
-    for (int it = 0; it < 60 && r.squaredNorm() > 1e-10; ++it)
-    {
-        const df::Vector dx = df::levenbergMarquardtStep(x, r, J, lambda);
-        for (int j = 0; j < 3; ++j)
+    // The fit sandDiscrepancy runs, to convergence: no trust region, the
+    // damping free to fall, stopped only by a vanishing step
+    df::FitSettings settings;
+    settings.maxIterations = 60;
+    settings.minStep = 1e-12;
+    settings.minFall = 0;
+    settings.minLambda = 1e-6;
+    const df::FitEnd end = df::levenbergMarquardt
+    (
+        x, r, J, settings,
+        [&](const df::Vector& xt, int) { return residual(xt); },
+        [&](const df::FitIteration& it)
         {
-            EXPECT_GE(x(j) + dx(j), -1e-15);
-            EXPECT_LE(x(j) + dx(j), 1 + 1e-15);
+            for (int j = 0; j < 3; ++j)
+            {
+                EXPECT_GE(it.x(j), -1e-15);
+                EXPECT_LE(it.x(j), 1 + 1e-15);
+            }
         }
-        const df::Vector rt = residual(x + dx);
-        ++reruns;
-        df::broydenUpdate(J, dx, rt - r);
-        if (rt.squaredNorm() < r.squaredNorm())
-        {
-            x += dx; r = rt; lambda = std::max(lambda/10, 1e-6);
-        }
-        else
-        {
-            lambda *= 10;
-        }
-    }
+    );
+    x = end.x;
+    const int reruns = end.iterations;
     for (int j = 0; j < 3; ++j)
     {
         EXPECT_NEAR(lo[j] + x(j)*(hi[j] - lo[j]), truth[j], 1e-4*truth[j] + 1e-5)

@@ -373,49 +373,49 @@ static fitResult fit
     }
     f.J0 = f.J;
 
-    double lambda = 1e-2;
-    for (label it = 0; it < study.maxIterations(); ++it)
+    // The runs are noisy: the linearisation is believed within one
+    // finite-difference step (the trust region)
+    df::FitSettings settings;
+    settings.maxIterations = study.maxIterations();
+    settings.trust = h;
+    discrepancyStudy::state trial;
+    const df::FitEnd end = df::levenbergMarquardt
+    (
+        f.x, f.r, f.J, settings,
+        [&](const df::Vector& xt, const int n)
+        {
+            trial = withScaled(f.parameters, f.model, xt);
+            std::ostringstream name;
+            name << why << ": iteration " << n;
+            return res(trial, name.str());
+        },
+        [&](const df::FitIteration& it)
+        {
+            std::ostringstream os;
+            os << "iteration " << it.number << ": " << study.describe(trial)
+               << ", chi2 " << it.chi2 << " (predicted " << it.predicted
+               << ", was " << it.before << ")"
+               << (it.accepted ? ": accepted" : ": rejected (damping up)");
+            f.log.push_back(os.str());
+            std::cout << "  " << os.str() << std::endl;
+        },
+        [&](const df::Vector&)
+        {
+            f.model = trial;
+            return scaledOf(f.parameters, trial);
+        }
+    );
+    f.x = end.x;
+    f.r = end.r;
+    f.J = end.J;
+    f.iterations = end.iterations;
+    if (end.stop == df::FitStop::smallStep)
     {
-        // within one finite-difference step: a noisy Jacobian is not
-        // believed further
-        const df::Vector dx =
-            df::levenbergMarquardtStep(f.x, f.r, f.J, lambda, h);
-        if (dx.lpNorm<Eigen::Infinity>() < 1e-3)
-        {
-            f.log.push_back("step below 0.001 of the ranges: converged");
-            break;
-        }
-        const double predicted = df::predictedChiSquare(f.r, f.J, dx);
-        const discrepancyStudy::state trial =
-            withScaled(f.parameters, f.model, f.x + dx);
-        std::ostringstream name;
-        name << why << ": iteration " << it + 1;
-        const df::Vector rt = res(trial, name.str());
-        ++f.iterations;
-        df::broydenUpdate(f.J, dx, rt - f.r);
-        std::ostringstream os;
-        os << "iteration " << it + 1 << ": " << study.describe(trial)
-           << ", chi2 " << rt.squaredNorm() << " (predicted " << predicted
-           << ", was " << f.chi2() << ")";
-        const double before = f.chi2();
-        const bool accepted = rt.squaredNorm() < before;
-        os << (accepted ? ": accepted" : ": rejected (damping up)");
-        f.log.push_back(os.str());
-        std::cout << "  " << os.str() << std::endl;
-        if (!accepted)
-        {
-            lambda *= 10;
-            continue;
-        }
-        f.model = trial;
-        f.x = scaledOf(f.parameters, trial);
-        f.r = rt;
-        lambda = std::max(lambda/10, 1e-4);
-        if (before - f.chi2() < 0.02*before)
-        {
-            f.log.push_back("chi2 fell by less than 2 %: converged");
-            break;
-        }
+        f.log.push_back("step below 0.001 of the ranges: converged");
+    }
+    else if (end.stop == df::FitStop::smallFall)
+    {
+        f.log.push_back("chi2 fell by less than 2 %: converged");
     }
 
     // (J^T J)^-1, scaled by the reduced chi-square where it exceeds 1 (the

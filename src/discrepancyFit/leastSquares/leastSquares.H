@@ -16,6 +16,10 @@ Description
       r = (simulated - measured)/uncertainty in parameters scaled to [0, 1];
     - Broyden's rank-one update of the Jacobian after a step, so that each
       iteration costs one rerun instead of one per parameter;
+    - the fit itself (levenbergMarquardt): those steps, each accepted only
+      when its rerun lowers chi-square, with the damping and the stopping
+      rules; the residual is the caller's (a set of case runs in
+      sandDiscrepancy, a formula in the unit test);
     - how much of a residual a candidate effect's signature explains: the
       linearised joint least-squares fit of the present parameters (within
       their ranges) and the effect's amplitude t >= 0 (an effect switched
@@ -34,6 +38,7 @@ Description
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 namespace discrepancyFit
@@ -206,6 +211,109 @@ inline void broydenUpdate(Matrix& J, const Vector& dx, const Vector& dr)
     const double dd = dx.squaredNorm();
     if (dd < 1e-300) return;
     J += (dr - J*dx)*dx.transpose()/dd;
+}
+
+//- The settings of a fit (levenbergMarquardt)
+struct FitSettings
+{
+    int maxIterations = 3;      // reruns
+    double trust = std::numeric_limits<double>::infinity();   // |dx_j| <=
+    double minStep = 1e-3;      // a step below it (of the ranges): converged
+    double minFall = 0.02;      // an accepted step that lowers chi-square
+                                // by less (relative): converged
+    double lambda = 1e-2;       // the first damping
+    double minLambda = 1e-4;    // the damping's floor
+};
+
+//- One iteration of a fit: the trial point, chi-square there, what the
+//  linear model predicted, chi-square before it, and whether it was taken
+struct FitIteration
+{
+    int number = 0;             // from 1
+    Vector x;
+    double chi2 = 0, predicted = 0, before = 0;
+    bool accepted = false;
+};
+
+//- Why a fit stopped
+enum class FitStop
+{
+    iterations,     // maxIterations reruns made
+    smallStep,      // the next step below minStep
+    smallFall       // an accepted step lowered chi-square by under minFall
+};
+
+//- Where a fit ended: parameters, residual, the Jacobian (Broyden-updated),
+//  the number of reruns and why it stopped
+struct FitEnd
+{
+    Vector x, r;
+    Matrix J;
+    int iterations = 0;
+    FitStop stop = FitStop::iterations;
+};
+
+//- Bounded Levenberg-Marquardt from x (scaled to [0, 1]) with residual r
+//  and Jacobian J there. residual(x, n) evaluates trial n; observe(it) is
+//  told each trial as it is judged; accepted(x) is told an accepted point
+//  and returns the point to go on from (a caller whose parameters live in
+//  another form gives back its own scaling of them). A step is accepted
+//  only when its rerun lowers chi-square; a rejected one raises the
+//  damping tenfold, an accepted one lowers it tenfold. Broyden updates J
+//  after every trial, accepted or not: each iteration is one rerun.
+inline FitEnd levenbergMarquardt
+(
+    const Vector& x,
+    const Vector& r,
+    const Matrix& J,
+    const FitSettings& settings,
+    const std::function<Vector(const Vector&, int)>& residual,
+    const std::function<void(const FitIteration&)>& observe =
+        [](const FitIteration&) {},
+    const std::function<Vector(const Vector&)>& accepted =
+        [](const Vector& xt) { return xt; }
+)
+{
+    FitEnd f;
+    f.x = x;
+    f.r = r;
+    f.J = J;
+    double lambda = settings.lambda;
+    for (int it = 0; it < settings.maxIterations; ++it)
+    {
+        const Vector dx =
+            levenbergMarquardtStep(f.x, f.r, f.J, lambda, settings.trust);
+        if (dx.lpNorm<Eigen::Infinity>() < settings.minStep)
+        {
+            f.stop = FitStop::smallStep;
+            break;
+        }
+        FitIteration trial;
+        trial.number = it + 1;
+        trial.x = f.x + dx;
+        trial.predicted = predictedChiSquare(f.r, f.J, dx);
+        const Vector rt = residual(trial.x, trial.number);
+        ++f.iterations;
+        broydenUpdate(f.J, dx, rt - f.r);
+        trial.chi2 = rt.squaredNorm();
+        trial.before = f.r.squaredNorm();
+        trial.accepted = trial.chi2 < trial.before;
+        observe(trial);
+        if (!trial.accepted)
+        {
+            lambda *= 10;
+            continue;
+        }
+        f.x = accepted(trial.x);
+        f.r = rt;
+        lambda = std::max(lambda/10, settings.minLambda);
+        if (trial.before - trial.chi2 < settings.minFall*trial.before)
+        {
+            f.stop = FitStop::smallFall;
+            break;
+        }
+    }
+    return f;
 }
 
 //- Covariance of the parameters of a least-squares fit with normalised
