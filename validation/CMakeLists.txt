@@ -39,11 +39,21 @@ endforeach()
 # Unit tests
 # ~~~~~~~~~~
 
-add_executable(greenSandContactTest unit/greenSandContactTest.C)
+# One test file per part of the kernel, one executable
+set(contactTests
+    unit/contactCoefficientsTest.C
+    unit/restitutionDampingTest.C
+    unit/hertzNormalTest.C
+    unit/cohesionTest.C
+    unit/mindlinTangentialTest.C
+    unit/constantTorqueRollingTest.C
+    unit/greenSandContactTest.C
+    unit/frictionLoadTest.C
+    unit/impactTest.C
+    unit/contactBatchTest.C)
+add_executable(greenSandContactTest ${contactTests})
 # .C is OpenFOAM's C++ extension; say so rather than rely on the default list
-set_source_files_properties(unit/greenSandContactTest.C PROPERTIES LANGUAGE CXX)
-# -fno-math-errno as the particle library: the batch kernel's square
-# roots then vectorise (no errno branch)
+set_source_files_properties(${contactTests} PROPERTIES LANGUAGE CXX)
 target_compile_options(greenSandContactTest PRIVATE -Wall -Wextra -fno-math-errno)
 target_link_libraries(greenSandContactTest PRIVATE ${gtestMain})
 

@@ -1,0 +1,144 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+    License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
+-------------------------------------------------------------------------------
+File
+    validation/unit/contactBatchTest.C
+
+Description
+    GoogleTest unit tests of the contact-law kernel (src/contactLaw): the
+    batch (vectorised) form of the law against the scalar one, pair by
+    pair.
+    Every check states its tolerance and why (contactTestData.H: the
+    reference grains and helpers).
+
+\*---------------------------------------------------------------------------*/
+
+#include "contactTestData.H"
+
+using namespace contactLaw;
+using namespace contactTest;
+
+
+// * * * * * * * * * * * * * * * * Batch form  * * * * * * * * * * * * * * * //
+
+// greenSandContactBatch against greenSandContact, contact by contact, over
+// random touching pairs of unequal grains: overlaps from 1e-8 to 2 % of the
+// radius, velocities of mm/s and spins of rad/s, histories from none to
+// twice the contact's slip length (so that the Coulomb cap acts in some and
+// not in others), rolling on (spin in the tangent plane or whole) and off. The
+// two differ only where the compiler fuses or orders a multiply-add
+// differently: 1e-12 of each quantity's largest magnitude over the sample
+// (a wrong term, a wrong sign or a missed cap is of order 1).
+void expectBatchMatchesScalar(const contactParameters& p, unsigned seed)
+{
+    constexpr int n = 200;
+    const double dt = 1e-6;
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> unitRandom(-1, 1);
+    auto randomVector = [&](double scale)
+    {
+        return vec3(scale*unitRandom(random), scale*unitRandom(random),
+            scale*unitRandom(random));
+    };
+
+    contactBatch<n> b;
+    contactForces scalar[n];
+    vec3 scalarHistory[n];
+    int slipping = 0;
+    for (int c = 0; c < n; ++c)
+    {
+        const double Ri = grainR*(1 + 0.5*unitRandom(random));
+        const double Rj = grainR*(1 + 0.5*unitRandom(random));
+        const double delta =
+            std::pow(10.0, -8 + 6.3*(1 + unitRandom(random))/2)*grainR;
+        const vec3 n0 = unit(randomVector(1));
+        const body i = makeBody
+        (
+            (Ri + Rj - delta)*n0, Ri, randomVector(1e-3), randomVector(1)
+        );
+        const body j =
+            makeBody(vec3(), Rj, randomVector(1e-3), randomVector(1));
+        // The slip length mu |F_n|/k_t of this contact
+        const pairConstants k = pairConstantsOf(i, j);
+        const contactGeometry g = pairGeometry(i, j, k);
+        const double slip =
+            p.staticFriction
+           *frictionLoad(p, hertzNormal(g, p), constantCohesion(g, p))
+           /(8*p.effectiveShearModulus*std::sqrt(g.effectiveRadius*delta));
+        // In the tangent plane, so that only the cap can change it
+        const vec3 t = randomVector(1);
+        vec3 history =
+            c % 5 == 0
+          ? vec3()
+          : (slip*(1 + unitRandom(random)))*unit(t - dot(t, n0)*n0);
+
+        b.set
+        (
+            c, i.position - j.position, i.velocity - j.velocity, i.omega,
+            j.omega, Ri, Rj, k, history
+        );
+
+        const vec3 before = history;
+        scalar[c] = greenSandContact(g, p, history, dt);
+        scalarHistory[c] = history;
+        const vec3 elastic = before + dt*g.tangentialVelocity;
+        slipping += mag(history - elastic) > 1e-6*mag(elastic);
+    }
+
+    greenSandContactBatch(b, p, dt, n);
+
+    auto largest = [&](auto get)
+    {
+        double m = 0;
+        for (int c = 0; c < n; ++c) m = std::max(m, mag(get(c)));
+        return m;
+    };
+    const double fMax = largest([&](int c) { return scalar[c].forceOnI; });
+    const double tiMax = largest([&](int c) { return scalar[c].torqueOnI; });
+    const double tjMax = largest([&](int c) { return scalar[c].torqueOnJ; });
+    const double hMax = largest([&](int c) { return scalarHistory[c]; });
+    double fErr = 0, tiErr = 0, tjErr = 0, hErr = 0;
+    for (int c = 0; c < n; ++c)
+    {
+        fErr = std::max(fErr,
+            mag(scalar[c].forceOnI - b.forceOnI(c))/fMax);
+        tiErr = std::max(tiErr,
+            mag(scalar[c].torqueOnI - b.torqueOnI(c))/tiMax);
+        tjErr = std::max(tjErr,
+            mag(scalar[c].torqueOnJ - b.torqueOnJ(c))/tjMax);
+        hErr = std::max(hErr, mag(scalarHistory[c] - b.history(c))/hMax);
+    }
+    std::cout
+        << "[ measured ] batch against scalar (" << slipping << " of " << n
+        << " slipping): force " << fErr << ", torque i " << tiErr
+        << ", torque j " << tjErr << ", history " << hErr << std::endl;
+
+    // The sample holds both regimes, or it tests one only
+    EXPECT_GT(slipping, n/10);
+    EXPECT_LT(slipping, n - n/10);
+    EXPECT_LE(fErr, 1e-12);
+    EXPECT_LE(tiErr, 1e-12);
+    EXPECT_LE(tjErr, 1e-12);
+    EXPECT_LE(hErr, 1e-12);
+}
+
+TEST(GreenSandContactBatch, MatchesScalarWithCohesionAndRolling)
+{
+    expectBatchMatchesScalar(makeParameters(0.3, 0.6, 0.3, 0.5), 1);
+}
+
+TEST(GreenSandContactBatch, MatchesScalarWithTangentialRollingOnly)
+{
+    contactParameters p = makeParameters(0.3, 0.6, 0.3, 0.5);
+    p.rollingSpinTangential = true;
+    expectBatchMatchesScalar(p, 2);
+}
+
+TEST(GreenSandContactBatch, MatchesScalarWithoutRollingOrCohesion)
+{
+    expectBatchMatchesScalar(makeParameters(0.5, 0.4), 3);
+}
+
+
+// ************************************************************************* //
