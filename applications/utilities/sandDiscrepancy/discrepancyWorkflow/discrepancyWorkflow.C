@@ -1,0 +1,653 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+    License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
+-------------------------------------------------------------------------------
+\*---------------------------------------------------------------------------*/
+
+#include "discrepancyWorkflow.H"
+#include "residualReport.H"
+#include "OSspecific.H"
+#include "OFstream.H"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+namespace df = discrepancyFit;
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::discrepancyWorkflow::discrepancyWorkflow
+(
+    const discrepancyStudy& study,
+    const fileName& studyDir,
+    const fileName& measurementsFile,
+    const fileName& outDir,
+    const fileName& store,
+    const label jobs,
+    const label maxEffects
+)
+:
+    study_(study),
+    studyDir_(studyDir),
+    measured_(measurements::read(measurementsFile, study)),
+    meas_(measured_),
+    outDir_((mkDir(outDir), outDir)),
+    store_(store),
+    maxEffects_(maxEffects),
+    N_(label(measured_.observable.size())),
+    alpha_(study.significance()),
+    runner_(study, store, jobs),
+    chi2Present_(0),
+    chi2Recalibrated_(0)
+{
+    md_ << "# Discrepancy study: " << studyDir_.name() << "\n\n"
+        << "Study `" << study_.dictFile() << "`, measurements `"
+        << measured_.file << "` (" << N_ << " observables). Significance "
+        << alpha_ << ", an effect is named when it explains at least "
+        << 100*study_.minExplained() << " % of the discrepancy.\n\n";
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::discrepancyWorkflow::writeReport() const
+{
+    std::ofstream(outDir_/"report.md") << md_.str();
+}
+
+
+void Foam::discrepancyWorkflow::scatter()
+{
+    if (study_.scatter().runs > 0)
+    {
+        Info<< "sandDiscrepancy: 0. the runs' own scatter" << endl;
+        std::vector<discrepancyStudy::state> real;
+        for (label k = 0; k <= study_.scatter().runs; ++k)
+        {
+            real.push_back(study_.presentModel());
+            real.back().realisation = k;
+        }
+        const auto all = runner_.evaluate(real, "0. the runs' own scatter");
+        df::Matrix Y(N_, all.size());
+        for (size_t k = 0; k < all.size(); ++k)
+        {
+            for (label i = 0; i < N_; ++i)
+            {
+                Y(i, k) = all[k][measured_.observable[i]];
+            }
+        }
+        const df::Vector mean = Y.rowwise().mean();
+        const df::Vector sd =
+            ((Y.colwise() - mean).array().square().rowwise().sum()
+           /double(all.size() - 1)).sqrt();
+        meas_.uncertainty =
+            (measured_.uncertainty.array().square() + sd.array().square())
+           .sqrt();
+        md_ << "## 0. The runs' own scatter\n\n"
+            << all.size() << " realisations of the present model ("
+            << study_.scatter().where.entry << " nudged by "
+            << study_.scatter().relativeChange << " relative, "
+            << "too little to matter physically; the granular flow is "
+            << "chaotic). Their standard deviation is added to each "
+            << "measurement's uncertainty in quadrature, and the residuals "
+            << "below are normalised by the sum.\n\n"
+            << "| observable | measurement uncertainty | runs' scatter | "
+            << "uncertainty used |\n|---|---|---|---|\n";
+        for (label i = 0; i < N_; ++i)
+        {
+            const auto& o = study_.observables()[meas_.observable[i]];
+            md_ << "| " << o.experiment << '/' << o.name << " | "
+                << num(measured_.uncertainty(i), 3) << " | " << num(sd(i), 3)
+                << " | " << num(meas_.uncertainty(i), 3) << " |\n";
+        }
+        md_ << "\n";
+        writeReport();
+    }
+}
+
+
+void Foam::discrepancyWorkflow::presentModel()
+{
+    Info<< "sandDiscrepancy: 1. the present model" << endl;
+    present_ = study_.presentModel();
+    r0_ = (*res_)(present_, "1. present model");
+    chi2Present_ = r0_.squaredNorm();
+    {
+        md_ << "## 1. The present model\n\n" << study_.describe(present_)
+            << "\n\n";
+        residualTable(md_, study_, meas_, {"present"}, {r0_});
+        label beyond = 0;
+        for (label i = 0; i < N_; ++i) beyond += std::abs(r0_(i)) > 2;
+        md_ << beyond << " of " << N_ << " observables beyond 2 uncertainties; "
+            << "chi-square " << num(chi2Present_) << " for " << N_
+            << " observables (p = "
+            << num(df::chiSquareSurvival(chi2Present_, N_), 3) << ").\n\n"
+            << "![residuals](residuals-present.png)\n\n";
+        residualPlot
+        (
+            outDir_/"residuals-present.png", study_, meas_, {"present"}, {r0_},
+            "present model"
+        );
+        writeReport();
+    }
+}
+
+
+void Foam::discrepancyWorkflow::recalibrate()
+{
+    Info<< "sandDiscrepancy: 2. re-calibration" << endl;
+    current_ =
+        fit(study_, (*res_), present_, r0_, df::Matrix(), "2. re-calibration");
+    chi2Recalibrated_ = current_.chi2();
+    const df::Vector rRecalibrated = current_.r;
+    {
+        md_ << "## 2. Re-calibration of the present coefficients\n\n";
+        if (current_.parameters.empty())
+        {
+            md_ << "The model has no present coefficients to re-calibrate.\n\n";
+        }
+        else
+        {
+            md_ << "| coefficient | range | present | re-calibrated | "
+                << "uncertainty |\n|---|---|---|---|---|\n";
+            for (size_t j = 0; j < current_.parameters.size(); ++j)
+            {
+                const auto& p = current_.parameters[j];
+                md_ << "| " << p.label_ << " | " << p.lower << " - "
+                    << p.upper << " | " << p.get(present_) << " | "
+                    << num(p.get(current_.model)) << " | "
+                    << num(current_.sigma(j), 2) << " |\n";
+            }
+            md_ << "\n";
+            for (const auto& l : current_.log) md_ << "- " << l << '\n';
+            md_ << "\n";
+        }
+        const int dof = dofOf(N_, label(current_.parameters.size()));
+        md_ << "chi-square " << num(chi2Present_) << " -> "
+            << num(chi2Recalibrated_) << " (" << dof << " degrees of freedom,"
+            << " p = " << num(df::chiSquareSurvival(chi2Recalibrated_, dof), 3)
+            << ").\n\n";
+        writeReport();
+    }
+    stages_ = {{"present", r0_}, {"re-calibrated", rRecalibrated}};
+}
+
+
+bool Foam::discrepancyWorkflow::candidateRound(const label round)
+{
+    const int dof = dofOf(N_, label(current_.parameters.size()));
+    const double chi2 = current_.chi2();
+    const double p = df::chiSquareSurvival(chi2, dof);
+    md_ << "## " << 3 + 2*round << ". Candidate effects"
+        << (round ? " (again, with " + named_.back() + ")" : "") << "\n\n";
+    if (p >= alpha_)
+    {
+        std::ostringstream os;
+        os << "the data agree with the model within their uncertainty "
+           << "(chi-square " << num(chi2) << ", " << dof
+           << " degrees of freedom, p = " << num(p, 3) << " >= " << alpha_
+           << ")" << (round ? "" : ": no effect is missing");
+        conclusion_ = os.str();
+        md_ << "No discrepancy is left: " << conclusion_ << ".\n\n";
+        return false;
+    }
+    if (round >= maxEffects_)
+    {
+        std::ostringstream os;
+        os << "a discrepancy is left (chi-square " << num(chi2)
+           << ", p = " << num(p, 3) << "), but maxEffects = "
+           << maxEffects_ << " effects were added";
+        conclusion_ = os.str();
+        md_ << conclusion_ << ".\n\n";
+        return false;
+    }
+    md_ << "Model-form discrepancy: chi-square " << num(chi2) << " with "
+        << dof << " degrees of freedom (p = " << num(p, 3) << " < "
+        << alpha_ << ").\n\n";
+
+    const std::vector<linearisation> points = linearisationPoints(round);
+    const std::vector<candidate> cands = probeCandidates(points, chi2);
+    label best = -1;
+    for (size_t i = 0; i < cands.size(); ++i)
+    {
+        if (cands[i].significant) { best = label(i); break; }
+    }
+    candidateTable(cands, points, best, chi2, round);
+
+    if (best < 0)
+    {
+        std::ostringstream os;
+        os << "no candidate effect explains the discrepancy that the "
+           << "present coefficients leave (chi-square " << num(chi2)
+           << ", p = " << num(p, 3) << "): a model-form discrepancy "
+           << "outside the library";
+        conclusion_ = os.str();
+        md_ << "**" << conclusion_ << "**.\n\n";
+        return false;
+    }
+
+    return addEffect(cands[best], points[cands[best].at], round);
+}
+
+
+std::vector<Foam::discrepancyWorkflow::linearisation>
+Foam::discrepancyWorkflow::linearisationPoints(const label round)
+{
+    // Probe runs, at each linearisation point: the model as it is now
+    // and, in the first round, the present model too (where the
+    // re-calibration ran a coefficient to its bound to imitate a
+    // missing effect, the present model is the better place to see the
+    // effect's own signature)
+    Info<< "sandDiscrepancy: " << 3 + 2*round << ". candidate effects"
+        << endl;
+    std::vector<linearisation> points
+    {
+        {"the model now", current_.model, current_.x, current_.r, current_.J}
+    };
+    if (round == 0 && current_.parameters.size() && current_.iterations)
+    {
+        points.push_back
+        (
+            {"the present model", present_, scaledOf(current_.parameters,
+             present_), r0_, current_.J0}
+        );
+    }
+    return points;
+}
+
+
+std::vector<Foam::discrepancyWorkflow::candidate>
+Foam::discrepancyWorkflow::probeCandidates
+(
+    const std::vector<linearisation>& points,
+    const double chi2
+)
+{
+    std::vector<candidate> cands;
+    std::vector<discrepancyStudy::state> probes;
+    for (const auto& e : study_.effects())
+    {
+        candidate c;
+        c.e = &e;
+        bool seen = false;
+        for (const auto& o : meas_.observable)
+        {
+            seen = seen || study_.acts
+            (
+                e, study_.findExperiment(study_.observables()[o].experiment)
+            );
+        }
+        const bool inModel =
+            current_.model.effectsOn.count(e.name) > 0
+         || study_.isCoefficient(e);
+        wordList missing;
+        for (const word& r : e.requiredEffects)
+        {
+            if (!current_.model.effectsOn.count(r)) missing.append(r);
+        }
+        if (inModel) c.status = "in the model already";
+        else if (!seen) c.status = "not seen by these experiments";
+        else if (missing.size())
+        {
+            c.status = "acts only with " + missing[0] + " on";
+        }
+        else
+        {
+            c.probed = true;
+            std::vector<scalar> v;
+            c.tMax = e.parameters.empty() ? 1 : GREAT;
+            for (const auto& pe : e.parameters)
+            {
+                v.push_back(pe.probe);
+                // how far its range lets the amplitude go
+                const double end = pe.probe > pe.off ? pe.upper : pe.lower;
+                c.tMax = std::min(c.tMax, (end - pe.off)/(pe.probe - pe.off));
+            }
+            for (const auto& pt : points)
+            {
+                probes.push_back(pt.model);
+                probes.back().effectsOn[e.name] = v;
+            }
+        }
+        cands.push_back(c);
+    }
+    const auto rp = probes.size()
+      ? (*res_)(probes, "candidate effects: probe runs")
+      : std::vector<df::Vector>();
+    size_t ip = 0;
+    const double trust = study_.finiteDifferenceStep();
+    for (auto& c : cands)
+    {
+        if (!c.probed) continue;
+        for (size_t k = 0; k < points.size(); ++k)
+        {
+            const linearisation& pt = points[k];
+            const df::Vector s = rp[ip++] - pt.r;
+            df::Explanation x;
+            if (c.e->parameters.empty())
+            {
+                // a switch is on or off: the coefficients' best fit to
+                // the residual with it on (t = 1)
+                x = df::explainResidual
+                (
+                    pt.r + s, pt.J, pt.x, 0*s, 0, trust
+                );
+                x.chi2After = x.chi2Before;
+                x.amplitude = 1;
+            }
+            else
+            {
+                x = df::explainResidual
+                (
+                    pt.r, pt.J, pt.x, s, c.tMax, trust
+                );
+            }
+            // against the same reference: the model now, as rerun
+            x.chi2Before = chi2;
+            x.explained = std::max(0.0, (chi2 - x.chi2After)/chi2);
+            if (k == 0 || x.chi2After < c.x.chi2After)
+            {
+                c.x = x; c.at = label(k); c.s = s;
+            }
+        }
+        const double drop = c.x.chi2Before - c.x.chi2After;
+        const int np = std::max(int(c.e->parameters.size()), 1);
+        c.significant =
+            drop > df::chiSquareQuantile(alpha_, np)
+         && c.x.explained >= study_.minExplained();
+        c.status =
+            c.significant ? "explains it" : "does not explain it";
+    }
+    std::stable_sort
+    (
+        cands.begin(), cands.end(),
+        [](const candidate& a, const candidate& b)
+        {
+            return (a.probed ? a.x.explained : -2)
+                 > (b.probed ? b.x.explained : -2);
+        }
+    );
+    return cands;
+}
+
+
+void Foam::discrepancyWorkflow::candidateTable
+(
+    const std::vector<candidate>& cands,
+    const std::vector<linearisation>& points,
+    const label best,
+    const double chi2,
+    const label round
+)
+{
+    md_ << "| effect | what it is | explains | chi-square with it "
+        << "(linearised) | its parameter (linear estimate) | from | |\n"
+        << "|---|---|---|---|---|---|---|\n";
+    std::vector<std::string> sigNames{"-residual"};
+    std::vector<df::Vector> sigs{-current_.r};
+    for (size_t i = 0; i < cands.size(); ++i)
+    {
+        const candidate& c = cands[i];
+        md_ << "| " << c.e->name << " | " << c.e->description << " | ";
+        if (c.probed)
+        {
+            md_ << num(100*c.x.explained, 3) << " % | "
+                << num(c.x.chi2Before) << " -> " << num(c.x.chi2After)
+                << " | ";
+            for (size_t k = 0; k < c.e->parameters.size(); ++k)
+            {
+                const auto& pe = c.e->parameters[k];
+                md_ << pe.name << ' '
+                    << num(pe.off + c.x.amplitude*(pe.probe - pe.off), 3)
+                    << ' ';
+            }
+            if (c.e->parameters.empty()) md_ << "(a switch)";
+            md_ << " | " << points[c.at].name;
+            if (c.at == 0)
+            {
+                sigNames.push_back(c.e->name);
+                sigs.push_back(c.x.amplitude*c.s);
+            }
+        }
+        else
+        {
+            md_ << " | | | ";
+        }
+        md_ << " | " << (label(i) == best ? "**named**" : c.status)
+            << " |\n";
+    }
+    md_ << "\n(explains: the part of the chi-square " << num(chi2)
+        << " of the model now that the effect removes in the linearised "
+        << "fit with the present coefficients, within their ranges; from: "
+        << "the model its probe run and the linearisation start from)\n\n";
+    {
+        const std::string png =
+            "signatures-" + std::to_string(round + 1) + ".png";
+        residualPlot
+        (
+            outDir_/png, study_, meas_, sigNames, sigs,
+            "what is left (-residual) and what each effect gives "
+            "(signature x fitted amplitude)"
+        );
+        md_ << "![signatures](" << png << ")\n\n";
+    }
+}
+
+
+bool Foam::discrepancyWorkflow::addEffect
+(
+    const candidate& c,
+    const linearisation& pt,
+    const label round
+)
+{
+    // 4. Add it, fit it with the coefficients, from its linear estimate
+        const word name = c.e->name;
+    md_ << "**Named: " << name << "** (" << c.e->description << "): it "
+        << "explains " << num(100*c.x.explained, 3)
+        << " % of the discrepancy.\n\n";
+    Info<< "sandDiscrepancy: named " << name << "; " << 4 + 2*round
+        << ". fitting it" << endl;
+    const df::Vector rBefore = current_.r;
+    const double chi2Before = current_.chi2();
+    const auto oldParams = current_.parameters;
+    df::Vector xs = pt.x;
+    if (c.x.dx.size()) xs += c.x.dx;
+    xs = xs.cwiseMax(0).cwiseMin(1);
+    discrepancyStudy::state start = withScaled(oldParams, pt.model, xs);
+    std::vector<scalar> v;
+    df::Matrix J0 = pt.J;
+    J0.conservativeResize(N_, pt.J.cols() + c.e->parameters.size());
+    for (size_t k = 0; k < c.e->parameters.size(); ++k)
+    {
+        const auto& pe = c.e->parameters[k];
+        const double zOff = (pe.off - pe.lower)/(pe.upper - pe.lower);
+        const double zProbe = (pe.probe - pe.lower)/(pe.upper - pe.lower);
+        const double z = std::min(std::max
+        (
+            zOff + c.x.amplitude*(zProbe - zOff), 0.0
+        ), 1.0);
+        v.push_back(pe.lower + z*(pe.upper - pe.lower));
+        J0.col(pt.J.cols() + k) = c.s/(zProbe - zOff);
+    }
+    start.effectsOn[name] = v;
+    const auto params = fitParameters(study_, start);
+    // rounding as in the fit, so that the start is a stored run
+    start = withScaled(params, start, scaledOf(params, start));
+    const df::Vector rStart = (*res_)(start, "named effect: linear estimate");
+    fitResult next = fit
+    (
+        study_, (*res_), start, rStart, J0, "fitting " + name
+    );
+    if (rStart.squaredNorm() < next.chi2())
+    {
+        next.model = start; next.r = rStart;
+    }
+    const double chi2After = next.chi2();
+    md_ << "## " << 4 + 2*round << ". " << name << " added and fitted\n\n"
+        << "| parameter | range | before | fitted | uncertainty |\n"
+        << "|---|---|---|---|---|\n";
+    for (size_t j = 0; j < next.parameters.size(); ++j)
+    {
+        const auto& pp = next.parameters[j];
+        const bool isNew = pp.effect == name;
+        md_ << "| " << pp.label_ << " | " << pp.lower << " - " << pp.upper
+            << " | " << (isNew ? std::string("(off)")
+              : num(pp.get(current_.model))) << " | "
+           << num(pp.get(next.model)) << " | " << num(next.sigma(j), 2)
+           << " |\n";
+    }
+    md_ << "\nstart (linear estimate): " << study_.describe(start)
+        << ", chi-square " << num(rStart.squaredNorm()) << "\n\n";
+    for (const auto& l : next.log) md_ << "- " << l << '\n';
+    md_ << "\nGap: chi-square " << num(chi2Before) << " -> "
+        << num(chi2After) << " (" << num(100*(1 - chi2After/chi2Before), 3)
+        << " % smaller)\n\n";
+    residualTable
+    (
+        md_, study_, meas_, {"before", "with " + name}, {rBefore, next.r}
+    );
+    if (chi2Before - chi2After <= df::chiSquareQuantile
+        (alpha_, std::max(int(c.e->parameters.size()), 1)))
+    {
+        std::ostringstream os;
+        os << name << " was named by its signature, but the reruns did "
+           << "not confirm it (chi-square " << num(chi2Before) << " -> "
+           << num(chi2After) << "); it is not added";
+        conclusion_ = os.str();
+        md_ << "**" << conclusion_ << "**.\n\n";
+        return false;
+    }
+    named_.push_back(name);
+    added_.push_back({name, chi2Before, chi2After, c.x.explained});
+    current_ = next;
+    stages_.push_back({"with " + name, current_.r});
+    writeReport();
+    return true;
+}
+
+
+void Foam::discrepancyWorkflow::summary()
+{
+    const double chi2Final = current_.chi2();
+    std::vector<std::string> names;
+    std::vector<df::Vector> rs;
+    for (const auto& s : stages_) { names.push_back(s.first); rs.push_back(s.second); }
+    residualPlot
+    (
+        outDir_/"residuals.png", study_, meas_, names, rs,
+        "normalised residuals at each step"
+    );
+    std::string namedText = named_.empty() ? "No effect named" : "Named:";
+    for (const auto& n : named_) namedText += " " + n;
+    md_ << "## Summary\n\n"
+ << namedText << "; " << conclusion_ << ".\n\n"
+        << "chi-square: present model " << num(chi2Present_)
+        << ", re-calibrated " << num(chi2Recalibrated_) << ", final "
+        << num(chi2Final) << " (" << num(100*(1 - chi2Final/chi2Present_), 3)
+        << " % smaller than the present model's).\n\n"
+        << "Final model: " << study_.describe(current_.model) << ".\n\n"
+        << "![residuals](residuals.png)\n\n";
+    residualTable(md_, study_, meas_, names, rs);
+    md_ << "Runs: " << runner_.nRun() << " made (" << num(runner_.runSeconds(), 3)
+        << " s of run time), " << runner_.nReused() << " read from the store `"
+        << store_ << "`.\n\nThe final model's case dictionaries: `cases/`.\n";
+    writeReport();
+}
+
+
+void Foam::discrepancyWorkflow::writeResult() const
+{
+    {
+        OFstream os(outDir_/"result");
+        os << "// sandDiscrepancy result: " << study_.dictFile() << ", "
+           << meas_.file << nl << nl;
+        os.writeEntry("conclusion", string(conclusion_));
+        os.writeEntry("namedEffects", wordList(named_.begin(), named_.end()));
+        os.beginBlock("chiSquare");
+        os.writeEntry("observables", N_);
+        os.writeEntry("present", chi2Present_);
+        os.writeEntry("recalibrated", chi2Recalibrated_);
+        os.writeEntry("final", current_.chi2());
+        os.writeEntry("reduction", 1 - current_.chi2()/chi2Present_);
+        os.endBlock();
+        os.beginBlock("effects");
+        for (const auto& a : added_)
+        {
+            os.beginBlock(a.name);
+            os.writeEntry("explained", a.explained);
+            os.writeEntry("chiSquareBefore", a.chi2Before);
+            os.writeEntry("chiSquareAfter", a.chi2After);
+            os.endBlock();
+        }
+        os.endBlock();
+        os.beginBlock("parameters");
+        for (size_t j = 0; j < current_.parameters.size(); ++j)
+        {
+            const auto& pp = current_.parameters[j];
+            std::string key(pp.label_);
+            std::replace(key.begin(), key.end(), '/', '_');
+            os.beginBlock(word(key));
+            os.writeEntry("value", pp.get(current_.model));
+            os.writeEntry("uncertainty", current_.sigma(j));
+            os.writeEntry("lower", pp.lower);
+            os.writeEntry("upper", pp.upper);
+            os.endBlock();
+        }
+        os.endBlock();
+        os.beginBlock("residuals");
+        for (label i = 0; i < N_; ++i)
+        {
+            const auto& o = study_.observables()[meas_.observable[i]];
+            os.beginBlock(word(o.experiment + '_' + o.name));
+            os.writeEntry("measured", meas_.value(i));
+            os.writeEntry("uncertainty", meas_.uncertainty(i));
+            os.writeEntry("present", r0_(i));
+            os.writeEntry("final", current_.r(i));
+            os.endBlock();
+        }
+        os.endBlock();
+        os.writeEntry("runsMade", runner_.nRun());
+        os.writeEntry("runSeconds", runner_.runSeconds());
+    }
+}
+
+
+void Foam::discrepancyWorkflow::writeCases() const
+{
+    for (const auto& x : study_.experiments())
+    {
+        const fileName dir = runner_.runDir(current_.model, x);
+        for (const auto& e : study_.edits(current_.model, x))
+        {
+            const fileName dst = outDir_/"cases"/x.name/e.file;
+            mkDir(dst.path());
+            cp(dir/e.file, dst);
+        }
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::discrepancyWorkflow::run()
+{
+    scatter();
+    res_.reset(new residuals(study_, meas_, runner_));
+    presentModel();
+    recalibrate();
+    for (label round = 0; candidateRound(round); ++round)
+    {}
+    summary();
+    writeResult();
+    writeCases();
+
+    Info<< nl << "sandDiscrepancy: " << (named_.empty() ? "no effect named"
+        : "named " + named_[0] + (named_.size() > 1 ? " and more" : ""))
+        << "; chi-square " << chi2Present_ << " -> " << current_.chi2()
+        << "; report " << outDir_/"report.md" << nl << "End" << nl << endl;
+}
+
+
+// ************************************************************************* //

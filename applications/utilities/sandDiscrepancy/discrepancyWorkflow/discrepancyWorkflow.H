@@ -1,0 +1,201 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+    License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
+-------------------------------------------------------------------------------
+Class
+    Foam::discrepancyWorkflow
+
+Description
+    The discrepancy workflow of sandDiscrepancy on one study and one set of
+    measurements, step by step, each step adding its section to report.md:
+
+    0. scatter: realisations of the present model, their spread added to
+       each measurement's uncertainty in quadrature (when the study asks);
+    1. presentModel: its normalised residuals and chi-square;
+    2. recalibrate: the present coefficients fitted within their ranges;
+    3. candidateRound: if chi-square is still improbable, each candidate
+       effect probed (linearisationPoints, probeCandidates), ranked
+       (candidateTable) and the best named when it explains enough of it;
+    4. addEffect: the named effect added and fitted with the coefficients,
+       the gap before and after; then 3. again, up to maxEffects;
+    5. summary, the result dictionary (writeResult) and the final model's
+       case dictionaries (writeCases).
+
+SourceFiles
+    discrepancyWorkflow.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef discrepancyWorkflow_H
+#define discrepancyWorkflow_H
+
+#include "discrepancyStudy.H"
+#include "caseRunner.H"
+#include "measurements.H"
+#include "studyFit.H"
+
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace Foam
+{
+
+class discrepancyWorkflow
+{
+    // The study and the data
+
+        const discrepancyStudy& study_;
+        const fileName studyDir_;
+
+        //- As read, and with the runs' own scatter added (step 0)
+        const measurements measured_;
+        measurements meas_;
+
+        const fileName outDir_;
+        const fileName store_;
+        const label maxEffects_;
+        const label N_;
+        const double alpha_;
+
+        caseRunner runner_;
+
+        //- The residuals of states, against meas_ (after step 0)
+        std::unique_ptr<residuals> res_;
+
+
+    // What the steps found
+
+        std::ostringstream md_;
+        discrepancyStudy::state present_;
+        discrepancyFit::Vector r0_;
+        double chi2Present_;
+        double chi2Recalibrated_;
+        fitResult current_;
+        std::vector<word> named_;
+
+        struct addedEffect
+        {
+            word name;
+            double chi2Before, chi2After, explained;
+        };
+        std::vector<addedEffect> added_;
+
+        //- The residuals after each step, for the plots and the summary
+        std::vector<std::pair<std::string, discrepancyFit::Vector>> stages_;
+
+        std::string conclusion_;
+
+
+    // A round of candidate effects
+
+        //- Where an effect's signature is taken and its fit linearised
+        struct linearisation
+        {
+            std::string name;
+            discrepancyStudy::state model;
+            discrepancyFit::Vector x, r;
+            discrepancyFit::Matrix J;
+        };
+
+        struct candidate
+        {
+            const discrepancyStudy::effect* e;
+            std::string status;
+            discrepancyFit::Explanation x;
+            label at = 0;                   // the linearisation point of x
+            discrepancyFit::Vector s;       // its signature there
+            double tMax = 1;
+            bool probed = false;
+            bool significant = false;
+        };
+
+
+    // Private Member Functions
+
+        void writeReport() const;
+
+        //- 0. The runs' own scatter: a model that is right still misses a
+        //  measurement by its own scatter
+        void scatter();
+
+        //- 1. The present model
+        void presentModel();
+
+        //- 2. Re-calibration of the present coefficients
+        void recalibrate();
+
+        //- 3. One round of candidate effects (and 4. when one is named);
+        //  false when the workflow stops
+        bool candidateRound(const label round);
+
+        //- The probe runs' linearisation points: the model as it is now
+        //  and, in the first round, the present model too
+        std::vector<linearisation> linearisationPoints(const label round);
+
+        //- Each effect's status; the probed ones' signatures and what they
+        //  explain of chi2, ranked
+        std::vector<candidate> probeCandidates
+        (
+            const std::vector<linearisation>& points,
+            const double chi2
+        );
+
+        //- The round's table and signature plot
+        void candidateTable
+        (
+            const std::vector<candidate>& cands,
+            const std::vector<linearisation>& points,
+            const label best,
+            const double chi2,
+            const label round
+        );
+
+        //- 4. The named effect added and fitted from its linear estimate;
+        //  false when the reruns do not confirm it
+        bool addEffect
+        (
+            const candidate& c,
+            const linearisation& pt,
+            const label round
+        );
+
+        //- 5. The summary section and plot
+        void summary();
+
+        //- The machine-readable result dictionary
+        void writeResult() const;
+
+        //- The final model's edited dictionaries, per experiment
+        void writeCases() const;
+
+
+public:
+
+    // Constructors
+
+        discrepancyWorkflow
+        (
+            const discrepancyStudy& study,
+            const fileName& studyDir,
+            const fileName& measurementsFile,
+            const fileName& outDir,
+            const fileName& store,
+            const label jobs,
+            const label maxEffects
+        );
+
+
+    // Member Functions
+
+        //- Run the steps and write the report, the result and the cases
+        void run();
+};
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //

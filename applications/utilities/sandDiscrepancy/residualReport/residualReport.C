@@ -1,0 +1,112 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+    License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
+-------------------------------------------------------------------------------
+\*---------------------------------------------------------------------------*/
+
+#include "residualReport.H"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+// * * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * //
+
+std::string Foam::num(const double v, const int p)
+{
+    std::ostringstream os;
+    os.precision(p);
+    os << v;
+    return os.str();
+}
+
+void Foam::residualTable
+(
+    std::ostream& md,
+    const discrepancyStudy& study,
+    const measurements& meas,
+    const std::vector<std::string>& names,
+    const std::vector<discrepancyFit::Vector>& r
+)
+{
+    md << "| observable | measured | uncertainty |";
+    for (const auto& n : names) md << ' ' << n << " simulated | residual |";
+    md << "\n|---|---|---|";
+    for (size_t k = 0; k < names.size(); ++k) md << "---|---|";
+    md << '\n';
+    for (size_t i = 0; i < meas.observable.size(); ++i)
+    {
+        const auto& o = study.observables()[meas.observable[i]];
+        md << "| " << o.experiment << '/' << o.name << " | "
+           << num(meas.value(i)) << " | " << num(meas.uncertainty(i)) << " |";
+        for (size_t k = 0; k < names.size(); ++k)
+        {
+            const double y = meas.value(i) + r[k](i)*meas.uncertainty(i);
+            md << ' ' << num(y) << " | " << num(r[k](i), 3)
+               << (std::abs(r[k](i)) > 2 ? " **beyond**" : "") << " |";
+        }
+        md << '\n';
+    }
+    md << "| chi-square | | |";
+    for (size_t k = 0; k < names.size(); ++k)
+    {
+        md << " | " << num(r[k].squaredNorm()) << " |";
+    }
+    md << "\n\n(residual = (simulated - measured)/uncertainty; **beyond**: "
+       << "more than 2 uncertainties off)\n\n";
+}
+
+void Foam::residualPlot
+(
+    const fileName& png,
+    const discrepancyStudy& study,
+    const measurements& meas,
+    const std::vector<std::string>& names,
+    const std::vector<discrepancyFit::Vector>& r,
+    const std::string& title
+)
+{
+    const fileName dat = png.lessExt() + ".dat";
+    {
+        std::ofstream os(dat);
+        os << "# observable";
+        for (const auto& n : names) os << " \"" << n << '"';
+        os << '\n';
+        for (size_t i = 0; i < meas.observable.size(); ++i)
+        {
+            const auto& o = study.observables()[meas.observable[i]];
+            os << '"' << o.experiment << '/' << o.name << '"';
+            for (const auto& v : r) os << ' ' << v(i);
+            os << '\n';
+        }
+    }
+    std::ostringstream gp;
+    gp << "set terminal pngcairo noenhanced size "
+       << 300 + 70*meas.observable.size() << ",420\n"
+       << "set output '" << png << "'\n"
+       << "set title '" << title << "'\n"
+       << "set style data histogram\nset style histogram clustered gap 1\n"
+       << "set style fill solid 0.8 border -1\nset boxwidth 0.9\n"
+       << "set xtics rotate by -30\nset grid ytics\n"
+       << "set ylabel '(simulated - measured)/uncertainty'\n"
+       << "set arrow from graph 0, first 2 to graph 1, first 2 nohead dt 2\n"
+       << "set arrow from graph 0, first -2 to graph 1, first -2 nohead dt 2\n"
+       << "set key outside top center horizontal\n"
+       << "plot ";
+    for (size_t k = 0; k < names.size(); ++k)
+    {
+        gp << (k ? ", " : "") << "'" << dat << "' using " << k + 2
+           << (k == 0 ? ":xtic(1)" : "") << " title '" << names[k] << "'";
+    }
+    gp << '\n';
+    const fileName script = png.lessExt() + ".gp";
+    std::ofstream(script) << gp.str();
+    if (std::system(("gnuplot '" + script + "' 2> /dev/null").c_str()) != 0)
+    {
+        WarningInFunction << "gnuplot failed on " << script << endl;
+    }
+}
+
+
+// ************************************************************************* //
