@@ -5,17 +5,17 @@
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
-# The long bed checks (settlingBed, fluidisedBed) run on the fast engine
-# only, below: on pairCollision they take 550 s and 1100-1500 s of the
-# suite's two cores, and add nothing the suite lacks. engines.py runs the
-# settling bed on both engines side by side through its contact phase and
-# requires the same masses and energies; the air-sand coupling (drag, void
-# fraction, momentum source) lives in the cloud, not in the collision
-# engine, and coupledShot checks it on both engines. Run by hand:
+# The long checks (settlingBed, fluidisedBed, coupledShot) run on the fast
+# engine only, below: on pairCollision they take 550 s, 1100-1500 s and
+# 230 s of the suite's two cores, and add nothing the suite lacks.
+# engines.py runs the settling bed on both engines side by side through
+# its contact phase and requires the same masses and energies; the
+# air-sand coupling (drag, void fraction, momentum source, vents) lives in
+# the cloud, not in the collision engine. Run by hand, e.g.
 #   python3 validation/verification/fluidisedBed.py
 foreach(check normalImpact obliqueImpact rolling cohesion
         badInput restart parallel terminalSpeed ventFlow packedBed
-        coupledShot ventBadInput disamaticVents engines ventWall)
+        ventBadInput disamaticVents engines ventWall)
     add_test(NAME verification.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
@@ -45,5 +45,4 @@ set_tests_properties(verification.greenSandFast.parallel
 set_tests_properties(verification.disamaticVents PROPERTIES COST 1200
     TIMEOUT 3600 PROCESSORS 2)
 set_tests_properties(verification.parallel PROPERTIES PROCESSORS 2)
-set_tests_properties(verification.coupledShot PROPERTIES COST 100)
 set_tests_properties(verification.parallel PROPERTIES COST 50)
