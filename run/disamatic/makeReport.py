@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 # License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
-"""makeReport: the report of a set of chamber runs (./Allrun calls it).
+"""makeReport.py: the report of a set of chamber runs (./Allrun calls it).
 
-    ./makeReport [run ...]      (default: every folder in runs/)
+    ./makeReport.py [run ...]      (default: every folder in runs/)
 
 Writes report/:
   cavityMasses.md     the final sand mass and fill fraction of each pocket
@@ -76,6 +76,9 @@ def one(run):
     srow = table(shot[0])[0] if shot else []
     air = glob.glob(f'{d}/postProcessing/sandShot/*/airBalance.dat')
     arow = table(air[0])[0] if air else []
+    # the packed solid fraction the fill is measured against (cavityMass's
+    # header: "... over box volume x 0.52 ...")
+    packed = re.search(r'volume x ([0-9.eE+-]+)\)', open(cav[0]).readline())
     check = re.findall(r'^incompressible check: largest chamber gauge/absolute '
                        r'pressure = (\S+) .*largest vent Mach number = (\S+)',
                        log, re.M)
@@ -87,6 +90,7 @@ def one(run):
         'injected': last.get('injected', mrow[-1][1]),
         'retained': mrow[-1][3], 'escaped': mrow[-1][4],
         'balance': balance, 'time': mrow[-1][0],
+        'packed': float(packed.group(1)) if packed else float('nan'),
         'clock': float(clock[-1]) if clock else float('nan'),
         'shot': srow,
         'airIn': sum(r[1] for r in arow)*(arow[1][0] - arow[0][0])
@@ -206,7 +210,8 @@ def main():
         rows.append(row)
     md = ['# DISAMATIC chamber: sand in the pockets', '',
           f'Final sand mass and fill fraction (solid volume over pocket '
-          f'volume x 0.6) of each pocket at t = {results[0]["time"]:g} s.',
+          f'volume x {results[0]["packed"]:.3g}, the packed sand\'s solid '
+          f'fraction) of each pocket at t = {results[0]["time"]:g} s.',
           '']
     if dem:
         md += [f"DEM-only: {', '.join(d['run'] for d in dems)}. Without the "

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 # License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
-"""makeChamber: the DISAMATIC chamber's surfaces and derived numbers.
+"""makeChamber.py: the DISAMATIC chamber's surfaces and derived numbers.
 
 Reads system/chamberParameters (lengths in mm), overlaid by the entries of
 sizes/<size> when -size <size> is given, and writes
@@ -17,71 +17,63 @@ snappyHexMesh cuts it exactly. Each face square is split into four
 triangles about an off-centre point, so that the cut test (a line through
 the face centre) never runs along a triangle edge.
 """
+import functools
 import math
 import os
-import re
+import subprocess
 import sys
 
-def tokens(text):
-    text = re.sub(r'//[^\n]*', '', text)
-    text = re.sub(r'/\*.*?\*/', '', text, flags=re.S)
-    return re.findall(r'[{}();]|[^\s{}();]+', text)
+@functools.lru_cache(maxsize=None)
+def foam_value(path, entry):
+    """The value of an entry of an OpenFOAM dictionary, read by
+    foamDictionary (#include, $variables and #eval resolved as every
+    OpenFOAM tool resolves them); None when it has no such entry."""
+    out = subprocess.run(['foamDictionary', '-entry', entry, '-value', path],
+                         stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                         text=True)
+    return out.stdout.strip() if out.returncode == 0 else None
 
-def parse(tok, i=0, end='}'):
-    """A dictionary of name -> number, list (nested) or dictionary."""
-    d = {}
-    while i < len(tok) and tok[i] != end:
-        key = tok[i]; i += 1
-        if tok[i] == '{':
-            d[key], i = parse(tok, i + 1)
-            i += 1
-            continue
-        value, i = parse_value(tok, i)
-        if tok[i] != ';':
-            sys.exit(f"makeChamber: expected ';' after entry {key}")
-        d[key] = value
-        i += 1
-    return d, i
-
-def parse_value(tok, i):
-    if tok[i] == '(':
+def number_or_list(text):
+    """A number, or a (nested) list of numbers: ( ( 8 8 24 24 ) ... )"""
+    tok = text.replace('(', ' ( ').replace(')', ' ) ').split()
+    def value(i):
+        if tok[i] != '(':
+            return float(tok[i]), i + 1
         out = []; i += 1
         while tok[i] != ')':
-            v, i = parse_value(tok, i)
+            v, i = value(i)
             out.append(v)
         return out, i + 1
-    try:
-        return float(tok[i]), i + 1
-    except ValueError:
-        return tok[i], i + 1
-
-def read_dict(path):
-    try:
-        with open(path) as f:
-            d, _ = parse(tokens(f.read()), 0, end=None)
-    except (OSError, IndexError) as e:
-        sys.exit(f"makeChamber: cannot read {path}: {e}")
-    d.pop('FoamFile', None)
-    return d
+    return value(0)[0]
 
 def main():
     size = 'default'
     if '-size' in sys.argv:
         size = sys.argv[sys.argv.index('-size') + 1]
-    par = read_dict('system/chamberParameters')
+    base = 'system/chamberParameters'
+    files = [base]
     if size != 'default':
         path = os.path.join('sizes', size)
         if not os.path.isfile(path):
             sys.exit(f"makeChamber: no size '{size}' (no file {path})")
-        par.update(read_dict(path))
+        files.insert(0, path)     # its entries replace the base's
 
     def get(name, sub=None):
-        try:
-            return par[name] if sub is None else par[name][sub]
-        except KeyError:
-            where = name if sub is None else f"{name}.{sub}"
-            sys.exit(f"makeChamber: keyword {where} missing in "
-                     f"system/chamberParameters (size {size})")
+        # the first file with the top-level entry gives it whole
+        for path in files:
+            if foam_value(path, name) is None:
+                continue
+            text = foam_value(path, name if sub is None else f"{name}/{sub}")
+            if text is not None:
+                try:
+                    return number_or_list(text)
+                except (ValueError, IndexError):
+                    sys.exit(f"makeChamber: {name} = {text} in {path} is "
+                             f"not a number or a list of numbers")
+            break
+        where = name if sub is None else f"{name}.{sub}"
+        sys.exit(f"makeChamber: keyword {where} missing in "
+                 f"system/chamberParameters (size {size})")
 
     c = get('cellSize')
     W, H, D = get('chamberWidth'), get('chamberHeight'), get('chamberDepth')
