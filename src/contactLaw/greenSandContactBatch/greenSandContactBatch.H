@@ -22,7 +22,7 @@ Description
     root, as all lanes are evaluated (OpenFOAM traps floating-point
     exceptions). This file holds only the block's layout and the loop. The
     unit tests hold the two paths to the same results
-    (greenSandContactTest, GreenSandContactBatch.*).
+    (validation/unit/contactBatchTest.C, GreenSandContactBatch.*).
 
     The caller gives only touching pairs (0 < |r_i - r_j| < R_i + R_j); it
     clears the history of the others, as greenSandContact does.
