@@ -22,14 +22,12 @@ clusters whose centres lie in it over its volume, averaged over the last
 import math
 import os
 import re
-import subprocess
 
 import directions as D
 import verification as V
 
 SEEDS = (0, 1, 2, 3)
 MEAN_TOL, FILL_TOL = 0.02, 0.04
-AT_ONCE = 2                              # fills run side by side
 USERS = [os.path.join(V.ROOT, 'run', 'disamatic')] + [
     os.path.join(D.CASES, c) for c in ('sandPile', 'slump', 'ringShear')]
 
@@ -41,25 +39,20 @@ def value(case, entry):
 def main():
     folders = [D.clone('bulkDensity', 'bulkDensity', 'seed%d' % s)
                for s in SEEDS]
-    outputs, codes = [], []
-    for i in range(0, len(SEEDS), AT_ONCE):
-        batch = [subprocess.Popen(['./Allrun', '-seed', str(s)], cwd=f,
-                                  stdout=subprocess.PIPE,
-                                  stderr=subprocess.STDOUT, text=True,
-                                  errors='replace')
-                 for f, s in zip(folders[i:i + AT_ONCE], SEEDS[i:i + AT_ONCE])]
-        outputs += [p.communicate()[0] for p in batch]
-        codes += [p.returncode for p in batch]
+    D.run_all(folders, 'bulkDensity',
+              options=[('-seed', str(s)) for s in SEEDS])
 
     V.header('Fill test: settled bulk density against bulkDensity')
     target = value(folders[0], 'bulkDensity')
     densities = []
-    for seed, code, out in zip(SEEDS, codes, outputs):
+    for seed, folder in zip(SEEDS, folders):
+        log = os.path.join(folder, 'log.bulkDensity')
+        out = open(log).read() if os.path.exists(log) else ''
         m = re.search(r'^bulkDensity: (\S+) kg/m\^3 measured.*solid fraction'
                       r' (\S+), clusterDensity = bulkDensity/phi = (\S+)',
                       out, re.M)
         V.require('fill %d: the fill test ran' % seed,
-                  code == 0 and m is not None,
+                  m is not None,
                   out[-2000:] if m is None else '')
         if m:
             print('fill %d: solid fraction %s, rule clusterDensity %s kg/m^3'
