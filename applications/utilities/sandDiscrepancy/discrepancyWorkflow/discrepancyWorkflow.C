@@ -32,7 +32,7 @@ Foam::discrepancyWorkflow::discrepancyWorkflow
     studyDir_(studyDir),
     measured_(measurements::read(measurementsFile, study)),
     meas_(measured_),
-    outDir_((mkDir(outDir), outDir)),
+    outDir_(outDir),
     store_(store),
     maxEffects_(maxEffects),
     N_(label(measured_.observable.size())),
@@ -41,6 +41,7 @@ Foam::discrepancyWorkflow::discrepancyWorkflow
     chi2Present_(0),
     chi2Recalibrated_(0)
 {
+    mkDir(outDir_);
     md_ << "# Discrepancy study: " << studyDir_.name() << "\n\n"
         << "Study `" << study_.dictFile() << "`, measurements `"
         << measured_.file << "` (" << N_ << " observables). Significance "
