@@ -23,10 +23,10 @@ void Foam::AnalyticWalls<CloudType>::readWalls()
     walls_.setSize(names.size());
     forAll(names, i)
     {
-        walls_.set(i, new analyticWall(names[i], wallsDict.subDict(names[i])));
+        walls_.set(i, new testerWall(names[i], wallsDict.subDict(names[i])));
 
         // A restart continues the servo where it was written
-        analyticWall& w = walls_[i];
+        testerWall& w = walls_[i];
         if (w.hasServo())
         {
             const scalar t = this->owner().time().value();
@@ -66,12 +66,12 @@ void Foam::AnalyticWalls<CloudType>::openFiles()
     files_.setSize(walls_.size());
     forAll(walls_, i)
     {
-        const analyticWall& w = walls_[i];
+        const testerWall& w = walls_[i];
         files_.set(i, startTimeFile(*this, w.name() + ".dat", 8).ptr());
         OFstream& os = files_[i];
-        os  << "# analyticWall " << w.name() << " of cloud "
+        os  << "# testerWall " << w.name() << " of cloud "
             << this->owner().name() << ": "
-            << (w.shape() == analyticWall::shapeType::plane
+            << (w.shape() == testerWall::shapeType::plane
                 ? "plane, normal " : "cylinder, axis ")
             << w.direction() << "; loads of the sand on the wall, means "
             << "over " << interval_ << " steps; torque about the axis "
@@ -176,7 +176,7 @@ void Foam::AnalyticWalls<CloudType>::postEvolve()
 
     forAll(walls_, i)
     {
-        analyticWall& w = walls_[i];
+        testerWall& w = walls_[i];
 
         wallLoads l;
         l.force = w.force();
@@ -228,7 +228,7 @@ void Foam::AnalyticWalls<CloudType>::postEvolve()
             openFiles();
             forAll(walls_, i)
             {
-                const analyticWall& w = walls_[i];
+                const testerWall& w = walls_[i];
                 const wallLoads& s = lineSums_[i];
                 const scalar n = stepsSinceLine_;
                 OFstream& os = files_[i];

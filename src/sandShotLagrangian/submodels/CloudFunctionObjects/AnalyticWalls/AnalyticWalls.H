@@ -9,7 +9,7 @@ Group
     grpLagrangianIntermediateFunctionObjects
 
 Description
-    The moving walls of a tester, given by formula (Foam::analyticWall:
+    The moving walls of a tester, given by formula (Foam::testerWall:
     planes and cylinders that translate, turn or are load-controlled), that
     greenSandWall touches beside the mesh walls: the ring shear tester's
     ring and lid, the slump test's mould. This function object owns them:
@@ -66,7 +66,7 @@ SourceFiles
 #define AnalyticWalls_H
 
 #include "CloudFunctionObject.H"
-#include "analyticWall.H"
+#include "testerWall.H"
 #include "OFstream.H"
 #include "PtrList.H"
 
@@ -96,7 +96,7 @@ private:
 
     // Private data
 
-        PtrList<analyticWall> walls_;
+        PtrList<testerWall> walls_;
 
         //- Steps between lines
         label interval_;
@@ -166,7 +166,7 @@ public:
     // Member Functions
 
         //- The walls, for greenSandWall
-        PtrList<analyticWall>& walls() { return walls_; }
+        PtrList<testerWall>& walls() { return walls_; }
 
         //- greenSandWall calls this at each contact evaluation: counts the
         //  sub-steps of the step

@@ -197,7 +197,7 @@ void Foam::GreenSandWall<CloudType>::readVentCoefficients()
 
 template<class CloudType>
 const contactLaw::contactParameters&
-Foam::GreenSandWall<CloudType>::parameters(analyticWall& wall) const
+Foam::GreenSandWall<CloudType>::parameters(testerWall& wall) const
 {
     if (!wall.parametersSet())
     {
@@ -313,12 +313,12 @@ void Foam::GreenSandWall<CloudType>::evaluateSites
     }
 
     const List<analyticWallsType*>& sets = analyticWallSets();
-    FixedList<point, analyticWall::maxSites> points;
-    FixedList<vector, analyticWall::maxSites> velocities;
+    FixedList<point, testerWall::maxSites> points;
+    FixedList<vector, testerWall::maxSites> velocities;
     for (analyticWallsType* set : sets)
     {
         set->noteSubStep(t);
-        for (analyticWall& wall : set->walls())
+        for (testerWall& wall : set->walls())
         {
             const label nSites =
                 wall.sites(x, b.radius, t, points, velocities);

@@ -136,7 +136,7 @@ class GreenSandWall
         //- The parameters of an analytic wall (its own overrides)
         const contactLaw::contactParameters& parameters
         (
-            analyticWall& wall
+            testerWall& wall
         ) const;
 
 

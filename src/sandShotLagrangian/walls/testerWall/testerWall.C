@@ -3,7 +3,7 @@
     License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
 \*---------------------------------------------------------------------------*/
 
-#include "analyticWall.H"
+#include "testerWall.H"
 
 // * * * * * * * * * * * * * * * * Local Functions  * * * * * * * * * * * * * //
 
@@ -50,7 +50,7 @@ Foam::scalar positive
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
-Foam::analyticWall::analyticWall(const word& name, const dictionary& dict)
+Foam::testerWall::testerWall(const word& name, const dictionary& dict)
 :
     name_(name),
     shape_(shapeType::plane),
@@ -219,7 +219,7 @@ Foam::analyticWall::analyticWall(const word& name, const dictionary& dict)
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::vector Foam::analyticWall::translation(const scalar t) const
+Foam::vector Foam::testerWall::translation(const scalar t) const
 {
     const scalar moving =
         max(min(t, translationEnd_) - translationStart_, scalar(0));
@@ -227,7 +227,7 @@ Foam::vector Foam::analyticWall::translation(const scalar t) const
 }
 
 
-Foam::scalar Foam::analyticWall::servoDisplacement(const scalar t) const
+Foam::scalar Foam::testerWall::servoDisplacement(const scalar t) const
 {
     if (!hasServo())
     {
@@ -237,7 +237,7 @@ Foam::scalar Foam::analyticWall::servoDisplacement(const scalar t) const
 }
 
 
-Foam::vector Foam::analyticWall::velocityAt
+Foam::vector Foam::testerWall::velocityAt
 (
     const point& x,
     const scalar t
@@ -262,7 +262,7 @@ Foam::vector Foam::analyticWall::velocityAt
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-Foam::label Foam::analyticWall::sites
+Foam::label Foam::testerWall::sites
 (
     const point& x,
     const scalar r,
@@ -349,13 +349,13 @@ Foam::label Foam::analyticWall::sites
 }
 
 
-Foam::scalar Foam::analyticWall::angle(const scalar t) const
+Foam::scalar Foam::testerWall::angle(const scalar t) const
 {
     return rotates_ ? omega_*max(t - rotationStart_, scalar(0)) : 0;
 }
 
 
-Foam::vector Foam::analyticWall::rotate
+Foam::vector Foam::testerWall::rotate
 (
     const vector& v,
     const scalar angle
@@ -372,19 +372,19 @@ Foam::vector Foam::analyticWall::rotate
 }
 
 
-Foam::point Foam::analyticWall::torqueOrigin() const
+Foam::point Foam::testerWall::torqueOrigin() const
 {
     return rotates_ ? rotationOrigin_ : origin_;
 }
 
 
-Foam::vector Foam::analyticWall::torqueAxis() const
+Foam::vector Foam::testerWall::torqueAxis() const
 {
     return rotates_ ? rotationAxis_ : direction_;
 }
 
 
-void Foam::analyticWall::addContact
+void Foam::testerWall::addContact
 (
     const point& particleCentre,
     const vector& forceOnParticle,
@@ -411,7 +411,7 @@ void Foam::analyticWall::addContact
 }
 
 
-void Foam::analyticWall::resetLoads()
+void Foam::testerWall::resetLoads()
 {
     force_ = Zero;
     torque_ = Zero;
@@ -420,13 +420,13 @@ void Foam::analyticWall::resetLoads()
 }
 
 
-Foam::scalar Foam::analyticWall::targetLoad(const scalar t) const
+Foam::scalar Foam::testerWall::targetLoad(const scalar t) const
 {
     return hasServo() ? servoLoad_->value(t) : 0;
 }
 
 
-void Foam::analyticWall::advanceServo(const scalar t, const scalar meanLoad)
+void Foam::testerWall::advanceServo(const scalar t, const scalar meanLoad)
 {
     if (!hasServo())
     {
@@ -469,7 +469,7 @@ void Foam::analyticWall::advanceServo(const scalar t, const scalar meanLoad)
 }
 
 
-void Foam::analyticWall::setServoState
+void Foam::testerWall::setServoState
 (
     const scalar s,
     const scalar v,
@@ -486,7 +486,7 @@ void Foam::analyticWall::setServoState
 }
 
 
-Foam::scalar Foam::analyticWall::displacement(const scalar t) const
+Foam::scalar Foam::testerWall::displacement(const scalar t) const
 {
     return (translation(t) & direction_) + servoDisplacement(t);
 }

@@ -3,7 +3,7 @@
     License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
 -------------------------------------------------------------------------------
 Class
-    Foam::analyticWall
+    Foam::testerWall
 
 Description
     A wall of the calibration testers that is not a mesh patch, because it
@@ -58,12 +58,12 @@ Description
     moves, writes and restarts them.
 
 SourceFiles
-    analyticWall.C
+    testerWall.C
 
 \*---------------------------------------------------------------------------*/
 
-#ifndef analyticWall_H
-#define analyticWall_H
+#ifndef testerWall_H
+#define testerWall_H
 
 #include "dictionary.H"
 #include "Function1.H"
@@ -77,7 +77,7 @@ SourceFiles
 namespace Foam
 {
 
-class analyticWall
+class testerWall
 {
 public:
 
@@ -185,7 +185,7 @@ public:
 
         //- Construct from its dictionary; FatalIOError naming the keyword
         //  for a bad entry
-        analyticWall(const word& name, const dictionary& dict);
+        testerWall(const word& name, const dictionary& dict);
 
 
     // Member Functions
