@@ -23,7 +23,7 @@ Description
     - coupled true: the air is incompressible with the continuous-phase
       fraction alpha_c = 1 - theta and the cloud's momentum source, solved
       with PIMPLE each time step after the cloud has advanced (DPMFoam's
-      scheme);
+      scheme: UEqn.H, pEqn.H);
     - coupled false: DEM only; the air is not solved and stays as read
       (at rest), and the wall velocities come from the U boundary
       conditions.
@@ -42,6 +42,8 @@ Usage
 #include "fvCFD.H"
 #include "cpuTime.H"
 #include "airPhase.H"
+#include "ventPressureFvPatchScalarField.H"
+#include "zeroGradientFvPatchFields.H"
 #include "sandShotCloud.H"
 #include "writeParticleSpin.H"
 #include "sandShotReport.H"
@@ -90,7 +92,54 @@ int main(int argc, char *argv[])
         sandSeconds += stepTimer.cpuTimeIncrement();
 
         air.correctAlphac(sandCloud);
-        air.solve(sandCloud, g);
+
+        if (air.coupled())
+        {
+            // The air's fields (airPhase creates them for coupled runs)
+            volVectorField& U = air.U();
+            volScalarField& p = air.p();
+            surfaceScalarField& phi = air.phi();
+            surfaceScalarField& alphaPhi = air.alphaPhi();
+            const volScalarField& alphac = air.alphac();
+            const surfaceScalarField& alphacf = air.alphacf();
+            const volScalarField& rho = air.rho();
+            pimpleControl& pimple = air.pimple();
+
+            air.correctViscosity();
+
+            // The cloud's momentum source: the implicit part stays in the
+            // matrix, the explicit part is a body force in the flux
+            fvVectorMatrix cloudSU(sandCloud.SU(U));
+            volVectorField cloudVolSUSu
+            (
+                IOobject("cloudVolSUSu", runTime.timeName(), mesh),
+                mesh,
+                dimensionedVector(cloudSU.dimensions()/dimVolume, Zero),
+                zeroGradientFvPatchVectorField::typeName
+            );
+            cloudVolSUSu.primitiveFieldRef() = -cloudSU.source()/mesh.V();
+            cloudVolSUSu.correctBoundaryConditions();
+            cloudSU.source() = Zero;
+
+            // Pressure-velocity PIMPLE corrector loop
+            while (pimple.loop())
+            {
+                #include "UEqn.H"
+
+                // --- Pressure corrector loop
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
+
+                alphaPhi = alphacf*phi;
+
+                if (pimple.turbCorr())
+                {
+                    air.turbulence().correct();
+                }
+            }
+        }
         airSeconds += stepTimer.cpuTimeIncrement();
 
         runTime.write();

@@ -9,8 +9,9 @@ Description
     The air of the sand shot: incompressible, with the continuous-phase
     volume fraction alpha_c = max(1 - theta, alphacMin) of the sand cloud,
     coupled both ways to the cloud through OpenFOAM's cloud momentum source
-    (the cloud's SU, semi-implicit when the cloud's sourceTerms say so) and
-    solved with PIMPLE as OpenFOAM's DPMFoam does.
+    (the cloud's SU, semi-implicit when the cloud's sourceTerms say so). It
+    holds the air's fields; the solver solves them with PIMPLE as OpenFOAM's
+    DPMFoam does (UEqn.H, pEqn.H).
 
     theta, the particle volume fraction of each cell, is smoothed by
     implicit diffusion over a length l (solve theta_s - l^2 lap(theta_s) =
@@ -66,8 +67,13 @@ namespace Foam
 
 class airPhase
 {
+public:
+
     typedef PhaseIncompressibleTurbulenceModel<singlePhaseTransportModel>
         turbulenceModelType;
+
+
+private:
 
     // Private data
 
@@ -131,12 +137,6 @@ class airPhase
             const bool entering = true
         ) const;
 
-        //- fvc::reconstruct(ssf) with the cached mesh weights: the same
-        //  arithmetic, so the same digits
-        tmp<volVectorField> reconstruct
-        (
-            const tmp<surfaceScalarField>& tssf
-        ) const;
 
 
 public:
@@ -185,12 +185,59 @@ public:
         //- alpha_c from the cloud's particle volume fraction
         void correctAlphac(const basicKinematicCollidingCloud& cloud);
 
-        //- One PIMPLE solve of the air with the cloud's momentum source
-        void solve
+        //- The viscosity the cloud's drag reads, from the transport model
+        void correctViscosity();
+
+        //- fvc::reconstruct(ssf) with the cached mesh weights: the same
+        //  arithmetic, so the same digits
+        tmp<volVectorField> reconstruct
         (
-            basicKinematicCollidingCloud& cloud,
-            const dimensionedVector& g
-        );
+            const tmp<surfaceScalarField>& tssf
+        ) const;
+
+
+        // The coupled air flow (coupled runs only), solved by the
+        // solver's UEqn.H and pEqn.H
+
+            pimpleControl& pimple()
+            {
+                return pimple_();
+            }
+
+            volScalarField& p()
+            {
+                return p_();
+            }
+
+            surfaceScalarField& phi()
+            {
+                return phi_();
+            }
+
+            const surfaceScalarField& alphacf() const
+            {
+                return alphacf_();
+            }
+
+            surfaceScalarField& alphaPhi()
+            {
+                return alphaPhi_();
+            }
+
+            turbulenceModelType& turbulence()
+            {
+                return turbulence_();
+            }
+
+            label pRefCell() const
+            {
+                return pRefCell_;
+            }
+
+            scalar pRefValue() const
+            {
+                return pRefValue_;
+            }
 
         //- Air mass flow [kg/s] out of each patch (coupled runs)
         scalarField patchMassFlow() const;
