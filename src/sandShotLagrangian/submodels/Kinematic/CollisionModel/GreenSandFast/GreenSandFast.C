@@ -475,7 +475,11 @@ void Foam::GreenSandFast<CloudType>::advance
     {
         buildWallBins();
         findCyclics();
-        if (Pstream::parRun() && returnReduce(cyclicPoint_.size(), sumOp<label>()))
+        if
+        (
+            Pstream::parRun()
+         && returnReduce(cyclicPoint_.size(), sumOp<label>())
+        )
         {
             FatalIOErrorInFunction(this->coeffDict())
                 << typeName << " does not take cyclic patches in a parallel"

@@ -118,6 +118,35 @@ private:
     static constexpr int contactBatchSize = 32;
 
 
+    //- A particle's contact sites on the mesh walls in a sub-step, as
+    //  OpenFOAM's PairCollision classifies them: flat (a face's interior),
+    //  other (edges and corners, before the duplicates go) and sharp (the
+    //  edges and corners kept); each with the wall's velocity, the patch
+    //  whose coefficients apply and the exclusion radius (squared) or
+    //  distance that sorts out the duplicates
+    struct wallSites
+    {
+        DynamicList<point> flatPoints, otherPoints, sharpPoints;
+        DynamicList<vector> flatU, otherU, sharpU;
+        DynamicList<label> flatPatch, otherPatch, sharpPatch;
+        DynamicList<scalar> flatExclusion, otherDistances, sharpExclusion;
+    };
+
+
+    //- The particles and their images binned on a uniform grid for the
+    //  neighbour search: each one's cell, the cells' runs of the list
+    //  (cellStart) with positions and radii copied in that order, and the
+    //  most particles a row of three cells holds
+    struct particleGrid
+    {
+        label nx, ny, nz;
+        std::vector<label> cellOf, cellStart, cellItems;
+        std::vector<contactLaw::vec3> cellX;
+        std::vector<double> cellR;
+        label rowMax;
+    };
+
+
     // Private data
 
         //- Particle-particle law and the sub-step count
@@ -282,9 +311,42 @@ private:
         //- Rebuild the neighbour list, carrying the histories over
         void buildNeighbours(const historySource source);
 
+        //- The particles and images on a grid of cells at least reach wide
+        void binParticles(const double reach, particleGrid& grid) const;
+
+        //- Append particle i's candidates within its reach plus the skin
+        //  (j > i) to nbr from nPairs on; nbr has room for 9 rows
+        void listCandidates
+        (
+            const label i,
+            const particleGrid& grid,
+            std::vector<label>& nbr,
+            label& nPairs
+        ) const;
+
+        //- The histories of particle i's new row from source: its records,
+        //  this fluid step's list (by identity) or the last step's (by
+        //  origProc and origId, the pair listed from either end)
+        void carryHistories
+        (
+            const label i,
+            const historySource source,
+            const std::vector<label>& start,
+            const std::vector<label>& nbr,
+            const std::vector<int64_t>& oldIdentity,
+            const std::unordered_map<uint64_t, label>& lastRow,
+            std::vector<contactLaw::vec3>& history
+        ) const;
+
+        //- Each listed pair's constants (effective radius, mass, inertia)
+        void updatePairConstants();
+
+        //- Each particle's candidate wall faces, out of its bin
+        void listWallCandidates();
+
         //- Contact forces of one sub-step at time t, sub-step h
         //  (sub-steps counted from 1; the last leaves the records to
-        //  writeRecords)
+        //  writeRecords): the spins, then pairs and walls
         void contactForces
         (
             const scalar t,
@@ -292,6 +354,31 @@ private:
             const label s,
             const bool last
         );
+
+        //- Particle-particle forces of the list's touching pairs
+        void pairForces(const scalar h);
+
+        //- Particle-wall forces: mesh sites and the walls by formula
+        void wallForces
+        (
+            const scalar t,
+            const scalar h,
+            const label s,
+            const bool last
+        );
+
+        //- The nearest point of binned wall face w to a particle at pos
+        //  of radius r; false when the face is out of its reach
+        bool nearestOnFace
+        (
+            const label w,
+            const point& pos,
+            const scalar r,
+            pointHit& nearest
+        ) const;
+
+        //- Particle i's wall contact sites on the mesh faces
+        void classifyWallSites(const label i, wallSites& sites) const;
 
         //- Gather the parcels into the arrays, with the air's force on
         //  each held over the fluid step and the smallest Rayleigh time;

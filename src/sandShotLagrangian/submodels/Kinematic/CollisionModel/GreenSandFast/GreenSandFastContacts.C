@@ -3,8 +3,9 @@
     License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
 
 Description
-    GreenSandFast: the contact forces of a sub-step, pairs in batches through the kernel
-    (greenSandContactBatch) and walls one by one, and the histories written
+    GreenSandFast: the contact forces of a sub-step, pairs in batches
+    through the kernel (greenSandContactBatch) and walls one by one (their
+    sites classified as PairCollision does), and the histories written
     back as collision records.
     Included by GreenSandFast.H (template definitions).
 \*---------------------------------------------------------------------------*/
@@ -22,9 +23,6 @@ void Foam::GreenSandFast<CloudType>::contactForces
 {
     using contactLaw::vec3;
 
-    const label n = nReal_;
-    const contactLaw::contactParameters& params = pair_.parameters();
-
     std::fill(F_.begin(), F_.end(), vec3());
     std::fill(T_.begin(), T_.end(), vec3());
 
@@ -35,6 +33,19 @@ void Foam::GreenSandFast<CloudType>::contactForces
     {
         W_[i] = invI_[i]*L_[i];
     }
+
+    pairForces(h);
+    wallForces(t, h, s, last);
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
+{
+    using contactLaw::vec3;
+
+    const label n = nReal_;
+    const contactLaw::contactParameters& params = pair_.parameters();
 
     // Particle-particle: the touching pairs of the list gathered a block at
     // a time, the law on the block side by side (greenSandContactBatch),
@@ -111,6 +122,189 @@ void Foam::GreenSandFast<CloudType>::contactForces
     {
         flush();
     }
+}
+
+
+template<class CloudType>
+bool Foam::GreenSandFast<CloudType>::nearestOnFace
+(
+    const label w,
+    const point& pos,
+    const scalar r,
+    pointHit& nearest
+) const
+{
+    // Apart from the face's plane by a radius: no contact
+    const vector& normal = wallNormal_[w];
+    const scalar height = (pos - wallCentre_[w]) & normal;
+    if (mag(height) >= r)
+    {
+        return false;
+    }
+
+    // A lower bound on the distance to any point of the face, from
+    // the circle round its points (radius) and how far they stand
+    // off its plane: beyond a radius, no contact. Most faces beside
+    // the one under a particle go here rather than to nearestPoint
+    // below. The margin (1e-6) leaves every face near the bound to
+    // the exact test, so the contacts are unchanged
+    {
+        const vector inPlane(pos - wallCentre_[w] - height*normal);
+        const scalar across = max(mag(inPlane) - wallRadius_[w], 0);
+        const scalar off = max(mag(height) - wallOffPlane_[w], 0);
+        if (sqr(across) + sqr(off) > sqr(r)*(1 + 1e-6))
+        {
+            return false;
+        }
+    }
+
+    const face& f = wallLocalFace_[w];
+    const pointField& points = wallPoints_[w];
+
+    // A planar face: the projection, when inside every edge, is
+    // the nearest point; else (an edge or corner) OpenFOAM's
+    bool inside = wallPlanar_[w];
+    const point projection(pos - height*normal);
+    for (label e = 0; inside && e < f.size(); ++e)
+    {
+        const point& a = points[f[e]];
+        const point& b = points[f.nextLabel(e)];
+        inside = (((b - a) ^ (projection - a)) & normal) >= 0;
+    }
+    if (inside)
+    {
+        nearest = pointHit(true, projection, mag(height), false);
+    }
+    else
+    {
+        nearest = f.nearestPoint(pos, points);
+    }
+    return nearest.distance() < r;
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::classifyWallSites
+(
+    const label i,
+    wallSites& sites
+) const
+{
+    // As OpenFOAM's PairCollision
+    const scalar cosPhiMinFlatWall = 1 - SMALL;
+    const scalar flatWallDuplicateExclusion = Foam::sqrt(1 - cosPhiMinFlatWall);
+
+    auto duplicate = [](const UList<point>& list, const point& x,
+        const UList<scalar>& tolSqr)
+    {
+        forAll(list, i)
+        {
+            if (magSqr(list[i] - x) < tolSqr[i]) return true;
+        }
+        return false;
+    };
+
+    DynamicList<point>& flatPoints = sites.flatPoints;
+    DynamicList<point>& otherPoints = sites.otherPoints;
+    DynamicList<point>& sharpPoints = sites.sharpPoints;
+    DynamicList<vector>& flatU = sites.flatU;
+    DynamicList<vector>& otherU = sites.otherU;
+    DynamicList<vector>& sharpU = sites.sharpU;
+    DynamicList<label>& flatPatch = sites.flatPatch;
+    DynamicList<label>& otherPatch = sites.otherPatch;
+    DynamicList<label>& sharpPatch = sites.sharpPatch;
+    DynamicList<scalar>& flatExclusion = sites.flatExclusion;
+    DynamicList<scalar>& otherDistances = sites.otherDistances;
+    DynamicList<scalar>& sharpExclusion = sites.sharpExclusion;
+
+    const point pos(toFoam(x_[i]));
+    const scalar r = r_[i];
+    flatPoints.clear(); flatU.clear(); flatExclusion.clear();
+    otherPoints.clear(); otherU.clear(); otherDistances.clear();
+    sharpPoints.clear(); sharpU.clear(); sharpExclusion.clear();
+    flatPatch.clear(); otherPatch.clear(); sharpPatch.clear();
+
+    for (label q = wallCandidateStart_[i]; q < wallCandidateStart_[i + 1]; ++q)
+    {
+        const label w = wallCandidates_[q];
+        pointHit nearest(false, pos, GREAT, false);
+        if (!nearestOnFace(w, pos, r, nearest))
+        {
+            continue;
+        }
+        const vector& normal = wallNormal_[w];
+        const point& nearPt = nearest.rawPoint();
+        const vector toWall(normalised(nearPt - pos));
+        const scalar alignment = normal & toWall;
+        const vector& Uw = wallU_[w];
+
+        if (alignment > cosPhiMinFlatWall)
+        {
+            bool dup = false;
+            forAll(flatPoints, q)
+            {
+                if
+                (
+                    magSqr(flatPoints[q] - nearPt)
+                  < sqr(r*flatWallDuplicateExclusion)
+                )
+                {
+                    dup = true;
+                    break;
+                }
+            }
+            if (!dup)
+            {
+                flatPoints.append(nearPt);
+                flatU.append(Uw);
+                flatPatch.append(wallCoefficientPatch_[w]);
+                flatExclusion.append(sqr(r) - sqr(nearest.distance()));
+            }
+        }
+        else
+        {
+            otherPoints.append(nearPt);
+            otherU.append(Uw);
+            otherPatch.append(wallCoefficientPatch_[w]);
+            otherDistances.append(nearest.distance());
+        }
+    }
+
+    if (otherPoints.size())
+    {
+        // Nearest first, so that a group gathers around its closest
+        const labelList order(sortedOrder(otherDistances));
+        for (const label q : order)
+        {
+            const point& otherPt = otherPoints[q];
+            if
+            (
+                !duplicate(flatPoints, otherPt, flatExclusion)
+             && !duplicate(sharpPoints, otherPt, sharpExclusion)
+            )
+            {
+                sharpPoints.append(otherPt);
+                sharpU.append(otherU[q]);
+                sharpPatch.append(otherPatch[q]);
+                sharpExclusion.append(sqr(r) - sqr(otherDistances[q]));
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::wallForces
+(
+    const scalar t,
+    const scalar h,
+    const label s,
+    const bool last
+)
+{
+    // Particle-wall: mesh sites as PairCollision classifies them, and the
+    // walls given by formula, all through greenSandWall
+    const bool analytic = wall_.analyticWallSets().size() > 0;
 
     auto bodyOf = [&](const label i)
     {
@@ -123,30 +317,9 @@ void Foam::GreenSandFast<CloudType>::contactForces
         return b;
     };
 
-    // Particle-wall: mesh sites as PairCollision classifies them, and the
-    // walls given by formula, all through greenSandWall
-    const bool analytic = wall_.analyticWallSets().size() > 0;
+    wallSites sites;
 
-    // As OpenFOAM's PairCollision
-    const scalar cosPhiMinFlatWall = 1 - SMALL;
-    const scalar flatWallDuplicateExclusion = Foam::sqrt(1 - cosPhiMinFlatWall);
-
-    DynamicList<point> flatPoints, otherPoints, sharpPoints;
-    DynamicList<vector> flatU, otherU, sharpU;
-    DynamicList<label> flatPatch, otherPatch, sharpPatch;
-    DynamicList<scalar> flatExclusion, otherDistances, sharpExclusion;
-
-    auto duplicate = [](const UList<point>& list, const point& x,
-        const UList<scalar>& tolSqr)
-    {
-        forAll(list, i)
-        {
-            if (magSqr(list[i] - x) < tolSqr[i]) return true;
-        }
-        return false;
-    };
-
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; i < nReal_; ++i)
     {
         const label w0 = wallCandidateStart_[i];
         const label w1 = wallCandidateStart_[i + 1];
@@ -161,137 +334,21 @@ void Foam::GreenSandFast<CloudType>::contactForces
             continue;
         }
 
-        const point pos(toFoam(x_[i]));
-        const scalar r = r_[i];
-        flatPoints.clear(); flatU.clear(); flatExclusion.clear();
-        otherPoints.clear(); otherU.clear(); otherDistances.clear();
-        sharpPoints.clear(); sharpU.clear(); sharpExclusion.clear();
-        flatPatch.clear(); otherPatch.clear(); sharpPatch.clear();
+        classifyWallSites(i, sites);
 
-        for (label q = w0; q < w1; ++q)
-        {
-            const label w = wallCandidates_[q];
-            // Apart from the face's plane by a radius: no contact
-            const vector& normal = wallNormal_[w];
-            const scalar height = (pos - wallCentre_[w]) & normal;
-            if (mag(height) >= r)
-            {
-                continue;
-            }
-
-            // A lower bound on the distance to any point of the face, from
-            // the circle round its points (radius) and how far they stand
-            // off its plane: beyond a radius, no contact. Most faces beside
-            // the one under a particle go here rather than to nearestPoint
-            // below. The margin (1e-6) leaves every face near the bound to
-            // the exact test, so the contacts are unchanged
-            {
-                const vector inPlane(pos - wallCentre_[w] - height*normal);
-                const scalar across = max(mag(inPlane) - wallRadius_[w], 0);
-                const scalar off = max(mag(height) - wallOffPlane_[w], 0);
-                if (sqr(across) + sqr(off) > sqr(r)*(1 + 1e-6))
-                {
-                    continue;
-                }
-            }
-
-            const face& f = wallLocalFace_[w];
-            const pointField& points = wallPoints_[w];
-
-            // A planar face: the projection, when inside every edge, is
-            // the nearest point; else (an edge or corner) OpenFOAM's
-            pointHit nearest(false, pos, GREAT, false);
-            bool inside = wallPlanar_[w];
-            const point projection(pos - height*normal);
-            for (label e = 0; inside && e < f.size(); ++e)
-            {
-                const point& a = points[f[e]];
-                const point& b = points[f.nextLabel(e)];
-                inside = (((b - a) ^ (projection - a)) & normal) >= 0;
-            }
-            if (inside)
-            {
-                nearest = pointHit(true, projection, mag(height), false);
-            }
-            else
-            {
-                nearest = f.nearestPoint(pos, points);
-            }
-            if (nearest.distance() >= r)
-            {
-                continue;
-            }
-            const point& nearPt = nearest.rawPoint();
-            const vector toWall(normalised(nearPt - pos));
-            const scalar alignment = normal & toWall;
-            const vector& Uw = wallU_[w];
-
-            if (alignment > cosPhiMinFlatWall)
-            {
-                bool dup = false;
-                forAll(flatPoints, q)
-                {
-                    if
-                    (
-                        magSqr(flatPoints[q] - nearPt)
-                      < sqr(r*flatWallDuplicateExclusion)
-                    )
-                    {
-                        dup = true;
-                        break;
-                    }
-                }
-                if (!dup)
-                {
-                    flatPoints.append(nearPt);
-                    flatU.append(Uw);
-                    flatPatch.append(wallCoefficientPatch_[w]);
-                    flatExclusion.append(sqr(r) - sqr(nearest.distance()));
-                }
-            }
-            else
-            {
-                otherPoints.append(nearPt);
-                otherU.append(Uw);
-                otherPatch.append(wallCoefficientPatch_[w]);
-                otherDistances.append(nearest.distance());
-            }
-        }
-
-        if (otherPoints.size())
-        {
-            // Nearest first, so that a group gathers around its closest
-            const labelList order(sortedOrder(otherDistances));
-            for (const label q : order)
-            {
-                const point& otherPt = otherPoints[q];
-                if
-                (
-                    !duplicate(flatPoints, otherPt, flatExclusion)
-                 && !duplicate(sharpPoints, otherPt, sharpExclusion)
-                )
-                {
-                    sharpPoints.append(otherPt);
-                    sharpU.append(otherU[q]);
-                    sharpPatch.append(otherPatch[q]);
-                    sharpExclusion.append(sqr(r) - sqr(otherDistances[q]));
-                }
-            }
-        }
-
-        if (flatPoints.size() || sharpPoints.size() || analytic)
+        if (sites.flatPoints.size() || sites.sharpPoints.size() || analytic)
         {
             vector force, torque;
             wall_.evaluateSites
             (
                 *parcels_[i],
                 bodyOf(i),
-                flatPoints,
-                flatU,
-                flatPatch,
-                sharpPoints,
-                sharpU,
-                sharpPatch,
+                sites.flatPoints,
+                sites.flatU,
+                sites.flatPatch,
+                sites.sharpPoints,
+                sites.sharpU,
+                sites.sharpPatch,
                 t,
                 h,
                 force,

@@ -3,8 +3,8 @@
     License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
 
 Description
-    GreenSandFast: the halo: particles within reach of another processor lent as images
-    (Pstream), and the ghosts across cyclic patches.
+    GreenSandFast: the halo: particles within reach of another processor
+    lent as images (Pstream), and the ghosts across cyclic patches.
     Included by GreenSandFast.H (template definitions).
 \*---------------------------------------------------------------------------*/
 

@@ -3,8 +3,9 @@
     License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
 
 Description
-    GreenSandFast: the Verlet neighbour list: built on a cell grid with a skin, the
-    pairs' tangential histories carried over by origProc and origId.
+    GreenSandFast: the Verlet neighbour list, built on a cell grid with a
+    skin, the pairs' tangential histories carried over by origProc and
+    origId, and each particle's candidate wall faces.
     Included by GreenSandFast.H (template definitions).
 \*---------------------------------------------------------------------------*/
 
@@ -26,8 +27,6 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     const historySource source
 )
 {
-    using contactLaw::vec3;
-
     double rMax = 0;
     for (label i = 0; i < nReal_; ++i)
     {
@@ -56,6 +55,57 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     }
     buildGhosts(2*rMax + skin_);
     exchangeHalo(2*rMax + skin_);
+
+    particleGrid grid;
+    binParticles(2*rMax + skin_, grid);
+
+    std::vector<label> start(nReal_ + 1, 0);
+    // The histories zeroed once, beside the list (each slot serves one
+    // pair, so a pair with no history carried over keeps its zero)
+    std::vector<label> nbr(nbr_.size() + label(x_.size()) + 9*grid.rowMax);
+    std::vector<contactLaw::vec3> history(nbr.size());
+    label nPairs = 0;
+
+    for (label i = 0; i < nReal_; ++i)
+    {
+        if (nPairs + 9*grid.rowMax > label(nbr.size()))
+        {
+            nbr.resize(2*nbr.size() + 9*grid.rowMax);
+            history.resize(nbr.size());
+        }
+        listCandidates(i, grid, nbr, nPairs);
+        start[i + 1] = nPairs;
+
+        carryHistories
+        (
+            i, source, start, nbr, oldIdentity, lastRow, history
+        );
+    }
+
+    nbr.resize(nPairs);
+    history.resize(nPairs);
+    nbrStart_.swap(start);
+    nbr_.swap(nbr);
+    history_.swap(history);
+
+    updatePairConstants();
+
+    xBuild_.assign(x_.begin(), x_.begin() + nReal_);
+    listWallCandidates();
+
+    ++rebuilds_;
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::binParticles
+(
+    const double reach,
+    particleGrid& grid
+) const
+{
+    using contactLaw::vec3;
+
     const label n = label(x_.size());
 
     // Uniform grid of cells at least one cut-off wide over the particles
@@ -68,7 +118,7 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
         hi = vec3(std::max(hi.x, x_[i].x), std::max(hi.y, x_[i].y),
             std::max(hi.z, x_[i].z));
     }
-    double cell = 2*rMax + skin_;
+    double cell = reach;
     auto count = [&](double c, double extent)
     {
         return label(extent/c) + 1;
@@ -84,9 +134,14 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
         ny = count(cell, hi.y - lo.y);
         nz = count(cell, hi.z - lo.z);
     }
+    grid.nx = nx;
+    grid.ny = ny;
+    grid.nz = nz;
 
-    std::vector<label> cellOf(n);
-    std::vector<label> cellStart(nx*ny*nz + 1, 0);
+    std::vector<label>& cellOf = grid.cellOf;
+    std::vector<label>& cellStart = grid.cellStart;
+    cellOf.assign(n, 0);
+    cellStart.assign(nx*ny*nz + 1, 0);
     for (label i = 0; i < n; ++i)
     {
         const label ci = label((x_[i].x - lo.x)/cell);
@@ -100,169 +155,183 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
         cellStart[c + 1] += cellStart[c];
     }
     // The particles by cell, with a copy of their positions and radii in
-    // that order: the search below reads these in runs, not at random
-    std::vector<label> cellItems(n);
-    std::vector<vec3> cellX(n);
-    std::vector<double> cellR(n);
+    // that order: the search reads these in runs, not at random
+    grid.cellItems.resize(n);
+    grid.cellX.resize(n);
+    grid.cellR.resize(n);
     {
         std::vector<label> fill(cellStart.begin(), cellStart.end() - 1);
         for (label i = 0; i < n; ++i)
         {
             const label q = fill[cellOf[i]]++;
-            cellItems[q] = i;
-            cellX[q] = x_[i];
-            cellR[q] = r_[i];
+            grid.cellItems[q] = i;
+            grid.cellX[q] = x_[i];
+            grid.cellR[q] = r_[i];
         }
     }
 
     // The most particles one row of three cells holds: a bound on the
     // candidates a particle adds to the list before they are tested
-    label rowMax = 0;
+    grid.rowMax = 0;
     for (label c = 0; c < nx*ny*nz; ++c)
     {
         const label c0 = c - (c % nx > 0);
         const label c1 = c + (c % nx < nx - 1);
-        rowMax = std::max(rowMax, cellStart[c1 + 1] - cellStart[c0]);
+        grid.rowMax = std::max(grid.rowMax, cellStart[c1 + 1] - cellStart[c0]);
     }
+}
 
-    std::vector<label> start(nReal_ + 1, 0);
-    // The histories zeroed once, beside the list (each slot serves one
-    // pair, so a pair with no history carried over keeps its zero)
-    std::vector<label> nbr(nbr_.size() + n + 9*rowMax);
-    std::vector<vec3> history(nbr.size());
-    label nPairs = 0;
 
-    for (label i = 0; i < nReal_; ++i)
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::listCandidates
+(
+    const label i,
+    const particleGrid& grid,
+    std::vector<label>& nbr,
+    label& nPairs
+) const
+{
+    using contactLaw::vec3;
+
+    const label nx = grid.nx;
+    const label ny = grid.ny;
+    const label nz = grid.nz;
+    const vec3 xi = x_[i];
+    const double ri = r_[i];
+    const label c = grid.cellOf[i];
+    const label ci = c % nx;
+    const label cj = (c/nx) % ny;
+    const label ck = c/(nx*ny);
+    const label i0 = std::max(ci - 1, label(0));
+    const label i1 = std::min(ci + 1, nx - 1);
+
+    for (label dk = -1; dk <= 1; ++dk)
     {
-        if (nPairs + 9*rowMax > label(nbr.size()))
+        const label k = ck + dk;
+        if (k < 0 || k >= nz) continue;
+        for (label dj = -1; dj <= 1; ++dj)
         {
-            nbr.resize(2*nbr.size() + 9*rowMax);
-            history.resize(nbr.size());
-        }
+            const label j = cj + dj;
+            if (j < 0 || j >= ny) continue;
 
-        const vec3 xi = x_[i];
-        const double ri = r_[i];
-        const label c = cellOf[i];
-        const label ci = c % nx;
-        const label cj = (c/nx) % ny;
-        const label ck = c/(nx*ny);
-        const label i0 = std::max(ci - 1, label(0));
-        const label i1 = std::min(ci + 1, nx - 1);
-
-        for (label dk = -1; dk <= 1; ++dk)
-        {
-            const label k = ck + dk;
-            if (k < 0 || k >= nz) continue;
-            for (label dj = -1; dj <= 1; ++dj)
+            // The row's three cells are one run of the cell list. Each
+            // candidate is written, and kept (the count moves on) if it
+            // is listed: no branch on the test, whose outcome a
+            // processor cannot guess
+            const label row = nx*(j + ny*k);
+            const label q1 = grid.cellStart[i1 + row + 1];
+            for (label q = grid.cellStart[i0 + row]; q < q1; ++q)
             {
-                const label j = cj + dj;
-                if (j < 0 || j >= ny) continue;
-
-                // The row's three cells are one run of the cell list. Each
-                // candidate is written, and kept (the count moves on) if it
-                // is listed: no branch on the test, whose outcome a
-                // processor cannot guess
-                const label row = nx*(j + ny*k);
-                const label q1 = cellStart[i1 + row + 1];
-                for (label q = cellStart[i0 + row]; q < q1; ++q)
-                {
-                    const label other = cellItems[q];
-                    const vec3 d = xi - cellX[q];
-                    const double reach = ri + cellR[q] + skin_;
-                    nbr[nPairs] = other;
-                    nPairs += (other > i) & (dot(d, d) < reach*reach);
-                }
+                const label other = grid.cellItems[q];
+                const vec3 d = xi - grid.cellX[q];
+                const double reach = ri + grid.cellR[q] + skin_;
+                nbr[nPairs] = other;
+                nPairs += (other > i) & (dot(d, d) < reach*reach);
             }
         }
-        start[i + 1] = nPairs;
+    }
+}
 
-        // Carry the histories over: the rows are short, the search is per
-        // rebuild, not per pair and sub-step
-        if (source == historySource::records)
-        {
-            const auto& records = parcels_[i]->collisionRecords().pairRecords();
-            if (records.size())
-            {
-                for (label k = start[i]; k < start[i + 1]; ++k)
-                {
-                    const label j = nbr[k];
-                    for (const auto& rec : records)
-                    {
-                        if
-                        (
-                            rec.origIdOfOther() == origId_[j]
-                         && rec.origProcOfOther() == origProc_[j]
-                        )
-                        {
-                            history[k] = toContact(rec.collisionData());
-                            break;
-                        }
-                    }
-                }
-            }
-        }
-        else if (source == historySource::subStep)
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::carryHistories
+(
+    const label i,
+    const historySource source,
+    const std::vector<label>& start,
+    const std::vector<label>& nbr,
+    const std::vector<int64_t>& oldIdentity,
+    const std::unordered_map<uint64_t, label>& lastRow,
+    std::vector<contactLaw::vec3>& history
+) const
+{
+    using contactLaw::vec3;
+
+    // The rows are short: the search is per rebuild, not per pair and
+    // sub-step
+    if (source == historySource::records)
+    {
+        const auto& records = parcels_[i]->collisionRecords().pairRecords();
+        if (records.size())
         {
             for (label k = start[i]; k < start[i + 1]; ++k)
             {
-                for (label q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+                const label j = nbr[k];
+                for (const auto& rec : records)
                 {
-                    if (oldIdentity[nbr_[q]] == identity_[nbr[k]])
+                    if
+                    (
+                        rec.origIdOfOther() == origId_[j]
+                     && rec.origProcOfOther() == origProc_[j]
+                    )
                     {
-                        history[k] = history_[q];
+                        history[k] = toContact(rec.collisionData());
                         break;
                     }
                 }
             }
         }
-        else
+    }
+    else if (source == historySource::subStep)
+    {
+        for (label k = start[i]; k < start[i + 1]; ++k)
         {
-            // The pair was listed from either end (a particle that came in
-            // from another processor is numbered after those already here;
-            // an image goes by its particle's origProc and origId)
-            auto lastHistory = [&](const label a, const label b, vec3& h)
+            for (label q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
             {
-                const auto iter =
-                    lastRow.find(identityKey(origProc_[a], origId_[a]));
-                if (iter == lastRow.end()) return false;
-                const label row = iter->second;
-                for (label q = nbrStart_[row]; q < nbrStart_[row + 1]; ++q)
+                if (oldIdentity[nbr_[q]] == identity_[nbr[k]])
                 {
-                    const label other = nbr_[q];
-                    if
-                    (
-                        lastOrigId_[other] == origId_[b]
-                     && lastOrigProc_[other] == origProc_[b]
-                    )
-                    {
-                        h = history_[q];
-                        return true;
-                    }
-                }
-                return false;
-            };
-            for (label k = start[i]; k < start[i + 1]; ++k)
-            {
-                const label j = nbr[k];
-                vec3 h;
-                if (lastHistory(i, j, h))
-                {
-                    history[k] = h;
-                }
-                else if (lastHistory(j, i, h))
-                {
-                    history[k] = -h;
+                    history[k] = history_[q];
+                    break;
                 }
             }
         }
     }
+    else
+    {
+        // The pair was listed from either end (a particle that came in
+        // from another processor is numbered after those already here;
+        // an image goes by its particle's origProc and origId)
+        auto lastHistory = [&](const label a, const label b, vec3& h)
+        {
+            const auto iter =
+                lastRow.find(identityKey(origProc_[a], origId_[a]));
+            if (iter == lastRow.end()) return false;
+            const label row = iter->second;
+            for (label q = nbrStart_[row]; q < nbrStart_[row + 1]; ++q)
+            {
+                const label other = nbr_[q];
+                if
+                (
+                    lastOrigId_[other] == origId_[b]
+                 && lastOrigProc_[other] == origProc_[b]
+                )
+                {
+                    h = history_[q];
+                    return true;
+                }
+            }
+            return false;
+        };
+        for (label k = start[i]; k < start[i + 1]; ++k)
+        {
+            const label j = nbr[k];
+            vec3 h;
+            if (lastHistory(i, j, h))
+            {
+                history[k] = h;
+            }
+            else if (lastHistory(j, i, h))
+            {
+                history[k] = -h;
+            }
+        }
+    }
+}
 
-    nbr.resize(nPairs);
-    history.resize(nPairs);
-    nbrStart_.swap(start);
-    nbr_.swap(nbr);
-    history_.swap(history);
 
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::updatePairConstants()
+{
     // The same expressions as pairGeometry's own, once a rebuild
     auto massBody = [&](const label i)
     {
@@ -281,8 +350,12 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
                 contactLaw::pairConstantsOf(bi, massBody(nbr_[k]));
         }
     }
+}
 
-    xBuild_.assign(x_.begin(), x_.begin() + nReal_);
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::listWallCandidates()
+{
     wallCandidateStart_.assign(nReal_ + 1, 0);
     wallCandidates_.clear();
     for (label i = 0; i < nReal_; ++i)
@@ -301,8 +374,6 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
         }
         wallCandidateStart_[i + 1] = label(wallCandidates_.size());
     }
-
-    ++rebuilds_;
 }
 
 

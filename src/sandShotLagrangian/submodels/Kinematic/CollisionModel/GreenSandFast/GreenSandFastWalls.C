@@ -3,8 +3,8 @@
     License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
 
 Description
-    GreenSandFast: the wall faces near the sand: binned once, their velocities refreshed
-    each step, and the bin of a point.
+    GreenSandFast: the wall faces near the sand: binned once, their
+    velocities refreshed each step, and the bin of a point.
     Included by GreenSandFast.H (template definitions).
 \*---------------------------------------------------------------------------*/
 
