@@ -1,6 +1,6 @@
 # sandShotFoam validation: unit tests of the header-only contact-law kernel
-# (src/contactLaw), built with CMake and run with ctest, independently of
-# OpenFOAM and wmake.
+# (src/contactLaw), the discrepancy fit and the vent plugs' geometry, built
+# with CMake and run with ctest, independently of OpenFOAM and wmake.
 #
 #   cmake -S validation -B /tmp/unitbuild
 #   cmake --build /tmp/unitbuild -j2
@@ -59,6 +59,16 @@ target_link_libraries(greenSandContactTest PRIVATE ${gtestMain})
 
 # One ctest test per TEST, named unit.<Suite>.<Name>
 gtest_discover_tests(greenSandContactTest TEST_PREFIX "unit."
+    PROPERTIES LABELS unit)
+
+# The vent plugs' geometry (src/sandShotVents/ventPlug, pure C++)
+add_executable(ventPlugAreaTest unit/ventPlugAreaTest.C)
+set_source_files_properties(unit/ventPlugAreaTest.C PROPERTIES LANGUAGE CXX)
+target_include_directories(ventPlugAreaTest PRIVATE
+    "${CMAKE_CURRENT_SOURCE_DIR}/../src/sandShotVents/ventPlug")
+target_compile_options(ventPlugAreaTest PRIVATE -Wall -Wextra)
+target_link_libraries(ventPlugAreaTest PRIVATE ${gtestMain})
+gtest_discover_tests(ventPlugAreaTest TEST_PREFIX "unit."
     PROPERTIES LABELS unit)
 
 # The discrepancy workflow's numerics (src/discrepancyFit, Eigen)

@@ -4,7 +4,7 @@
 file and the entry (run/verification/ventedBox, each edit on a fresh clone):
 vent settings (an unknown group in openGroups, a negative or out-of-range
 resistance, a group matching no patch, a vent patch in no group, a vent
-patch that is not a wall), the shot's tables (not increasing in time, a
+patch that is not a wall, a vent plug off every wall or of zero size), the shot's tables (not increasing in time, a
 negative value, a mass flow the lattice cannot carry), the pressure-driven
 shot's patch, the hopper-driven shot's column (constant/shotColumn: a
 pressure table not increasing in time, a negative pressure, a column of
@@ -69,6 +69,15 @@ def main():
                  ['floorVent', 'type wall', 'ventSettings'],
                  text_edits=[('system/blockMeshDict', 'floorVent { type wall;',
                               'floorVent { type patch;')])
+    expect_error('vent plug off every wall',
+                 [(VENTS, 'groups/floor/plugs',
+                   '{ stray { centre (1 1 1); diameter 0.004; } }')],
+                 ['stray', 'lies off every face', 'floorVent',
+                  'ventSettings'])
+    expect_error('vent plug of zero diameter',
+                 [(VENTS, 'groups/floor/plugs',
+                   '{ flat { centre (0 0 0); diameter 0; } }')],
+                 ['flat', 'diameter', 'positive', 'ventSettings'])
     expect_error('hopper pressure not increasing in time',
                  HOPPER + [(COLUMN, 'hopperPressure',
                             'table ((0 0) (0.02 0.3) (0.01 0.3))')],

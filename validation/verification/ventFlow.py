@@ -13,9 +13,15 @@ full cross-section), and a second group "side" (part of a side wall).
 - With "side" closed its air flow is zero, and the outlet carries
   rho u A_duct; with "outlet" closed and "side" open the air goes out the
   side vent instead.
+- Vent plugs (a plug on four faces' corner; one inside a face and one
+  across an edge): the open area mapped onto the faces is the plugs' area
+  (1 %), and the drop is the law's at the plugs' own speed u A_duct/A_plugs
+  (1 %).
 """
 
+import math
 import os
+import re
 import verification as V
 
 RHO, NU = 1.2, 1.5e-5
@@ -52,6 +58,47 @@ def main():
                 rel_tol=1e-6)
         V.check('  closed side vent air flow [kg/s]', flow['side'], 0,
                 abs_tol=1e-9*RHO*u*AREA)
+
+    # Plugs of the same insert at any position and size (ventPlug): the
+    # outlet's 2 x 2 faces of 10 mm pass air only where a plug covers them,
+    # at the plug's own speed u_p = u A_duct/A_plugs
+    plugCases = {
+        # one plug of 8 mm on the faces' common corner (a quarter on each)
+        'plug-on-four-faces': {'centre': [(0.1, 0.01, 0.01)],
+                               'diameter': [0.008]},
+        # one of 3 mm inside a face, one of 6 mm across an edge
+        'plugs-in-a-face-and-across-an-edge': {
+            'centre': [(0.1, 0.004, 0.005), (0.1, 0.015, 0.01)],
+            'diameter': [0.003, 0.006]},
+    }
+    u = 0.5
+    for name, plugs in plugCases.items():
+        entries = ' '.join(
+            'p%d { centre (%g %g %g); diameter %g; }' % ((k,) + c + (d,))
+            for k, (c, d) in enumerate(zip(plugs['centre'],
+                                           plugs['diameter'])))
+        case = V.clone('ventFlow', 'ventFlow-' + name)
+        V.set_entry(case, '0/U', 'boundaryField/inlet/value',
+                    'uniform (%g 0 0)' % u)
+        V.set_entry(case, '0/U', 'internalField', 'uniform (%g 0 0)' % u)
+        V.set_entry(case, VENTS, 'groups/outlet/plugs', '{ %s }' % entries)
+        log = V.run(case)
+        p = V.time_series(case, 'chamberPressure.dat')[0][-1][1]
+        rows, columns = V.time_series(case, 'ventAirMassFlow.dat')
+        flow = dict(zip(columns.split()[1:], rows[-1][1:]))
+        plugArea = sum(math.pi*d*d/4 for d in plugs['diameter'])
+        m = re.search(r'outlet: open, .*open face area (\S+) mm\^2 '
+                      r'\((\d+) plugs of (\S+) mm\^2\)', log)
+        V.require('%s: the log gives the open area' % name, m is not None)
+        V.check('  open face area mapped onto the faces [mm^2]',
+                float(m.group(1)), 1e6*plugArea, rel_tol=0.01)
+        V.check('  the plugs\' area in the log [mm^2]', float(m.group(3)),
+                1e6*plugArea, rel_tol=1e-5)
+        up = u*AREA/plugArea
+        V.check('  dp [Pa] at the plugs\' speed %.2f m/s' % up, p,
+                A*up + B*up*up, rel_tol=0.01)
+        V.check('  outlet air flow [kg/s]', flow['outlet'], RHO*u*AREA,
+                rel_tol=1e-6)
 
     # resistance given directly
     res = 'groups/outlet/resistance'

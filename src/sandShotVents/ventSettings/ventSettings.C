@@ -88,6 +88,86 @@ void Foam::ventSettings::readResistance
 }
 
 
+void Foam::ventSettings::mapPlugs
+(
+    const dictionary& groupDict,
+    ventGroup& group
+)
+{
+    const dictionary* plugsDict = groupDict.findDict("plugs");
+    if (!plugsDict)
+    {
+        return;
+    }
+
+    group.plugs.setSize(plugsDict->size());
+    label plugi = 0;
+    for (const entry& e : *plugsDict)
+    {
+        if (!e.isDict())
+        {
+            FatalIOErrorInFunction(*plugsDict)
+                << "Vent plug " << e.keyword() << " of vent group "
+                << group.name << " must be a dictionary (centre, diameter) "
+                << "in " << plugsDict->name() << nl << exit(FatalIOError);
+        }
+        group.plugs[plugi++] = ventPlug(e.keyword(), e.dict());
+    }
+
+    // Each face of the group's patches: the share its plugs cover
+    const polyBoundaryMesh& patches = mesh_.boundaryMesh();
+    const pointField& points = mesh_.points();
+    scalarField plugArea(group.plugs.size(), Zero);
+    for (const label patchi : group.patchIDs)
+    {
+        const polyPatch& pp = patches[patchi];
+        const scalarField& magSf = mesh_.magSf().boundaryField()[patchi];
+        scalarField& c = coverage_.boundaryFieldRef()[patchi];
+        forAll(pp, facei)
+        {
+            scalar covered = 0;
+            forAll(group.plugs, k)
+            {
+                const scalar a = group.plugs[k].coveredArea(pp[facei], points);
+                plugArea[k] += a;
+                covered += a;
+            }
+            c[facei] = min(covered/magSf[facei], 1);
+        }
+    }
+    Pstream::listCombineGather(plugArea, plusEqOp<scalar>());
+    Pstream::listCombineScatter(plugArea);
+
+    forAll(group.plugs, k)
+    {
+        const ventPlug& plug = group.plugs[k];
+        const dictionary& plugDict = plugsDict->subDict(plug.name());
+        if (plugArea[k] <= 0)
+        {
+            wordList names(group.patchIDs.size());
+            forAll(names, i)
+            {
+                names[i] = patches[group.patchIDs[i]].name();
+            }
+            FatalIOErrorInFunction(plugDict)
+                << "Vent plug " << plug.name() << " of vent group "
+                << group.name << " (centre " << plug.centre() << ", diameter "
+                << plug.diameter() << ") lies off every face of the group's "
+                << "patches " << names << ": its centre must be on one of "
+                << "them, in " << plugDict.name() << nl << exit(FatalIOError);
+        }
+        if (plugArea[k] < 0.99*plug.area())
+        {
+            IOWarningInFunction(plugDict)
+                << "Vent plug " << plug.name() << " of vent group "
+                << group.name << ": only " << 100*plugArea[k]/plug.area()
+                << " % of its area lies on the group's faces (it overhangs "
+                << "their edge), in " << plugDict.name() << endl;
+        }
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::ventSettings::ventSettings(const fvMesh& mesh)
@@ -121,6 +201,20 @@ Foam::ventSettings::ventSettings(const fvMesh& mesh)
             mesh.time().timeName(),
             mesh,
             IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        calculatedFvPatchScalarField::typeName
+    ),
+    coverage_
+    (
+        IOobject
+        (
+            "ventCoverage",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
             IOobject::AUTO_WRITE
         ),
         mesh,
@@ -233,6 +327,7 @@ Foam::ventSettings::ventSettings(const fvMesh& mesh)
         }
 
         readResistance(gDict, group);
+        mapPlugs(gDict, group);
         ++groupi;
     }
 
@@ -264,8 +359,10 @@ Foam::ventSettings::ventSettings(const fvMesh& mesh)
     }
 
     Info<< "Vent settings (" << dict_.name() << "):" << nl;
-    for (const ventGroup& group : groups_)
+    forAll(groups_, i)
     {
+        const ventGroup& group = groups_[i];
+        const scalar area = openArea(i);
         Info<< "    " << group.name << ": " << (group.open ? "open" : "closed")
             << ", patches";
         for (const label patchi : group.patchIDs)
@@ -273,7 +370,18 @@ Foam::ventSettings::ventSettings(const fvMesh& mesh)
             Info<< ' ' << patches[patchi].name();
         }
         Info<< ", dp = " << group.linear << " u + " << group.quadratic
-            << " |u| u Pa" << nl;
+            << " |u| u Pa, open face area " << 1e6*area << " mm^2";
+        if (group.plugs.size())
+        {
+            scalar plugsArea = 0;
+            for (const ventPlug& plug : group.plugs)
+            {
+                plugsArea += plug.area();
+            }
+            Info<< " (" << group.plugs.size() << " plugs of " << 1e6*plugsArea
+                << " mm^2)";
+        }
+        Info<< nl;
     }
     Info<< "    sand at vents: walls (resting sand counts as retained),"
         << " clogging " << (clogging_ ? "on" : "off") << endl;
@@ -281,6 +389,17 @@ Foam::ventSettings::ventSettings(const fvMesh& mesh)
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::ventSettings::openArea(const label groupi) const
+{
+    scalar area = 0;
+    for (const label patchi : groups_[groupi].patchIDs)
+    {
+        area += sum(coverage(patchi)*mesh_.magSf().boundaryField()[patchi]);
+    }
+    return returnReduce(area, sumOp<scalar>());
+}
+
 
 void Foam::ventSettings::requireVent
 (
@@ -308,7 +427,9 @@ Foam::scalar Foam::ventSettings::resistance
 ) const
 {
     const ventGroup& group = groups_[patchGroup_[patchi]];
-    const scalar f = openFraction_.boundaryField()[patchi][facei];
+    const scalar f =
+        openFraction_.boundaryField()[patchi][facei]
+       *coverage_.boundaryField()[patchi][facei];
     return group.linear/f + group.quadratic*magU/sqr(f);
 }
 

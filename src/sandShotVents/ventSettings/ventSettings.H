@@ -22,6 +22,11 @@ Description
 
         dp = A/f u + B/f^2 |u| u
 
+    A group's plugs (ventPlug) make only the parts of its faces they cover
+    vents: a face covered by a fraction c passes air at u/c through the
+    plug, so its f is c times the clean fraction; an uncovered face is a
+    wall to the air too.
+
     Resistance of a group, either given directly
 
         resistance { type coefficients; linear A; quadratic B; }
@@ -56,6 +61,12 @@ Description
     groups
     {
         swingPlate { patches (swingPlateVent); resistance {...} }
+        pocketPlugs                         // plugs set into a wall patch
+        {
+            patches (pressurePlate);
+            resistance {...}
+            plugs { plug1 { centre (0.05 0.03 0.048); diameter 0.008; } }
+        }
         ...
     }
     \endverbatim
@@ -76,6 +87,7 @@ SourceFiles
 #include "IOdictionary.H"
 #include "volFields.H"
 #include "wordRes.H"
+#include "ventPlug.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -108,6 +120,9 @@ public:
         //- Open area over the vent face (the air's speed in the insert
         //  is the face's superficial speed over it; 1 when not given)
         scalar openAreaFraction;
+
+        //- The group's plugs; none: its patches are vent faces whole
+        List<ventPlug> plugs;
     };
 
 
@@ -139,11 +154,19 @@ private:
         //  results so that clogging survives a restart
         mutable volScalarField openFraction_;
 
+        //- Fraction of each vent face its group's plugs cover (1 for the
+        //  faces of a group without plugs); written for ParaView
+        volScalarField coverage_;
+
 
     // Private Member Functions
 
         //- Read one group's resistance coefficients
         void readResistance(const dictionary& groupDict, ventGroup& group);
+
+        //- Read a group's plugs and map them onto its patches' faces
+        //  (coverage_); FatalIOError for a plug that lies off every face
+        void mapPlugs(const dictionary& groupDict, ventGroup& group);
 
         //- Non-negative scalar entry; FatalIOError naming file and keyword
         static scalar readNonNegative
@@ -203,6 +226,23 @@ public:
             return patchGroup_[patchi] >= 0 && groups_[patchGroup_[patchi]].open;
         }
 
+        //- Fraction of each face of vent patch patchi a plug covers
+        const scalarField& coverage(const label patchi) const
+        {
+            return coverage_.boundaryField()[patchi];
+        }
+
+        //- Does face facei of patch patchi pass air now (an open vent,
+        //  covered by a plug where its group has plugs)?
+        bool passesAir(const label patchi, const label facei) const
+        {
+            return isOpen(patchi) && coverage(patchi)[facei] > 0;
+        }
+
+        //- Open face area [m^2] of group groupi (plugs' covered area, or
+        //  the patches' area), summed over processors
+        scalar openArea(const label groupi) const;
+
         scalar rhoAir() const
         {
             return rhoAir_;
@@ -225,7 +265,8 @@ public:
         }
 
         //- Resistance dp/u [Pa s/m] of face facei of vent patch patchi at
-        //  superficial speed magU [m/s]
+        //  superficial speed magU [m/s] (over the whole face; a plug that
+        //  covers a fraction c of it sees u/c), for faces that pass air
         scalar resistance
         (
             const label patchi,

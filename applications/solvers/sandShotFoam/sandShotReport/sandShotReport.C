@@ -250,12 +250,18 @@ void Foam::sandShotReport::write()
             {
                 for (const label patchi : vs.groups()[i].patchIDs)
                 {
+                    // In the insert's slots: the face's superficial speed
+                    // over its open fraction (plug cover, clogging, slots)
+                    const scalarField open
+                    (
+                        vs.groups()[i].openAreaFraction
+                       *vs.openFraction(patchi)*vs.coverage(patchi)
+                    );
                     const scalarField u
                     (
                         mag(alphaPhi.boundaryField()[patchi])
                        /mesh.magSf().boundaryField()[patchi]
-                       /(vs.groups()[i].openAreaFraction
-                        *vs.openFraction(patchi))
+                       /max(open, VSMALL)
                     );
                     mach = max(mach, gMax(u)/343.0);
                 }

@@ -182,44 +182,46 @@ void Foam::ventPressureFvPatchScalarField::updateCoeffs()
     vents.requireVent(patch().index(), internalField().name(), typeName);
 
     const scalarField& magSf = patch().magSf();
+    const bool open = vents.isOpen(patchi);
+    const scalar rho = vents.rhoAir();
+    const scalar pAmbient = vents.ambientPressure()/rho;
+    const scalarField u
+    (
+        open ? ventVelocity() : tmp<scalarField>::New(size(), Zero)
+    );
+    const scalarField& dc = patch().deltaCoeffs();
 
-    if (!vents.isOpen(patchi))
+    forAll(*this, facei)
     {
-        // Closed: no air through the face (fixedFluxPressure's gradient)
-        valueFraction() = 0;
-        refValue() = *this;
-        refGrad() =
-            predictorSet_
-          ? scalarField((phiHbyA_ - phiWall_)/(magSf*rAUf_))
-          : scalarField(size(), Zero);
-    }
-    else
-    {
+        if (!vents.passesAir(patchi, facei))
+        {
+            // Closed, or beside the group's plugs: no air through the face
+            // (fixedFluxPressure's gradient)
+            valueFraction()[facei] = 0;
+            refValue()[facei] = (*this)[facei];
+            refGrad()[facei] =
+                predictorSet_
+              ? (phiHbyA_[facei] - phiWall_[facei])
+               /(magSf[facei]*rAUf_[facei])
+              : 0;
+            continue;
+        }
+
         // Open: Robin condition p_b = p_amb + R alpha u_n, with the flux
         // u_n = phiHbyA/magSf - rAUf deltaCoeffs (p_b - p_c)
-        const scalar rho = vents.rhoAir();
-        const scalar pAmbient = vents.ambientPressure()/rho;
-        const scalarField u(ventVelocity());
-        const scalarField& dc = patch().deltaCoeffs();
-
-        refGrad() = Zero;
-        forAll(*this, facei)
+        refGrad()[facei] = 0;
+        const scalar R = vents.resistance(patchi, facei, mag(u[facei]))/rho;
+        if (predictorSet_)
         {
-            const scalar R =
-                vents.resistance(patchi, facei, mag(u[facei]))/rho;
-
-            if (predictorSet_)
-            {
-                const scalar k = R*alphaf_[facei]*rAUf_[facei]*dc[facei];
-                valueFraction()[facei] = 1/(1 + k);
-                refValue()[facei] =
-                    pAmbient + R*alphaf_[facei]*phiHbyA_[facei]/magSf[facei];
-            }
-            else
-            {
-                valueFraction()[facei] = 1;
-                refValue()[facei] = pAmbient + R*u[facei];
-            }
+            const scalar k = R*alphaf_[facei]*rAUf_[facei]*dc[facei];
+            valueFraction()[facei] = 1/(1 + k);
+            refValue()[facei] =
+                pAmbient + R*alphaf_[facei]*phiHbyA_[facei]/magSf[facei];
+        }
+        else
+        {
+            valueFraction()[facei] = 1;
+            refValue()[facei] = pAmbient + R*u[facei];
         }
     }
 

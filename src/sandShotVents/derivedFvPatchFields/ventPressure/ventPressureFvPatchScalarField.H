@@ -20,8 +20,10 @@ Description
     linear part of the resistance is implicit and exact; only |u| in the
     quadratic part lags by one corrector.
 
-    Closed vent: a wall for the air; the gradient is set so that no air
-    passes (as fixedFluxPressure does).
+    Closed vent, and the faces of a vent group with plugs that no plug
+    covers (ventPlug): a wall for the air; the gradient is set so that no
+    air passes (as fixedFluxPressure does). A face a plug covers in part
+    passes air through that part (ventSettings::resistance).
 
     The solver hands over its flux predictor and 1/A before each pressure
     solve with ventPressureFvPatchScalarField::constrainVents().

@@ -111,6 +111,17 @@ void Foam::ventVelocityFvPatchVectorField::updateCoeffs()
 
         refValue() = n*phip/patch().magSf();
         valueFraction() = 1 - pos0(phip);
+
+        // Faces beside a group's plugs are walls to the air
+        const label patchi = patch().index();
+        forAll(phip, facei)
+        {
+            if (!vents.passesAir(patchi, facei))
+            {
+                refValue()[facei] = Zero;
+                valueFraction()[facei] = 1;
+            }
+        }
     }
     else
     {

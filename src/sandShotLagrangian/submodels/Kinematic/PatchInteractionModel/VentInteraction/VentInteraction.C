@@ -223,10 +223,18 @@ void Foam::VentInteraction<CloudType>::census()
             {
                 continue;
             }
+            // The faces that vent (with plugs: those a plug covers)
             const polyPatch& pp = patches[patchi];
+            const scalarField& coverage = vents_.coverage(patchi);
             forAll(pp, i)
             {
-                ventFacesOfCell_[pp.faceCells()[i]].push_back(pp.start() + i);
+                if (coverage[i] > 0)
+                {
+                    ventFacesOfCell_[pp.faceCells()[i]].push_back
+                    (
+                        pp.start() + i
+                    );
+                }
             }
         }
         ventCellsBuilt_ = true;
