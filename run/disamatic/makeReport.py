@@ -204,14 +204,21 @@ def main():
         row = [r['run'], ' '.join(r['open'])]
         d = dem_of(r)
         for p in pockets:
+            # the part of the pocket's air cells filled below the
+            # threshold (cavityMass's unfilledThreshold), when any
+            empty = r['final'].get(p + '_unfilled', 0)
             row += ['%.2f' % (1000*r['final'][p + '_mass']),
-                    '%.3f' % r['final'][p + '_fill'],
+                    '%.3f' % r['final'][p + '_fill']
+                    + (' (unfilled: %.0f %%)' % (100*empty) if empty else ''),
                     '%.2f' % (1000*d['final'][p + '_mass']) if d else '-']
         rows.append(row)
     md = ['# DISAMATIC chamber: sand in the pockets', '',
           f'Final sand mass and fill fraction (solid volume over pocket '
           f'volume x {results[0]["packed"]:.3g}, the packed sand\'s solid '
-          f'fraction) of each pocket at t = {results[0]["time"]:g} s.',
+          f'fraction) of each pocket at t = {results[0]["time"]:g} s. '
+          f'"Unfilled": that part of the pocket\'s volume (its air cells) '
+          f'holds less than unfilledThreshold (0.5 unless set) of the '
+          f'packed fill.',
           '']
     if dem:
         md += [f"DEM-only: {', '.join(d['run'] for d in dems)}. Without the "

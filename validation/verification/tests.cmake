@@ -15,7 +15,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 #   python3 validation/verification/fluidisedBed.py
 foreach(check normalImpact obliqueImpact rolling cohesion
         badInput restart parallel terminalSpeed ventFlow packedBed
-        ventBadInput disamaticVents engines ventWall)
+        ventBadInput disamaticVents engines ventWall cavityMass)
     add_test(NAME verification.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
