@@ -22,7 +22,10 @@ One chamber after the other, two shots at a time (Allrun). About 50
 minutes with the defaults on this machine.
 
     validation/performance/stiffnessStudy.py [--factor 10] [--seeds 3]
-        [--vents 3]
+        [--vents 3] [--base 1]
+
+--base B runs the pair at B E and B factor E instead (e.g. --base 10:
+whether 10 E is converged against 100 E).
 """
 import argparse
 import math
@@ -68,13 +71,16 @@ def main():
     ap.add_argument('--factor', type=float, default=10)
     ap.add_argument('--seeds', type=int, default=3)
     ap.add_argument('--vents', default='3')
+    ap.add_argument('--base', type=float, default=1)
     args = ap.parse_args()
 
-    folders = {'E': os.path.join(WORK, 'E'),
-               'stiff': os.path.join(WORK, '%gE' % args.factor)}
+    folders = {'E': os.path.join(WORK, '%gE' % args.base),
+               'stiff': os.path.join(WORK, '%gE' % (args.base*args.factor))}
     for f in folders.values():
         D.setup(f)
-    E = float(V.get_entry(folders['E'], COEFFS, 'sandParticle/youngsModulus'))
+    E = args.base*float(
+        V.get_entry(folders['E'], COEFFS, 'sandParticle/youngsModulus'))
+    V.set_entry(folders['E'], COEFFS, 'sandParticle/youngsModulus', E)
     V.set_entry(folders['stiff'], COEFFS, 'sandParticle/youngsModulus',
                 args.factor*E)
 
