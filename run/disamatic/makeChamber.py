@@ -253,6 +253,14 @@ def main():
     for name, p in pockets.items():
         lines.append(f"{name}Min {v(p['x0'], p['y0'], D)};")
         lines.append(f"{name}Max {v(p['x0'] + p['width'], p['y0'] + p['height'], D + p['depth'])};")
+    # Where the air's pressure is probed (system/controlDict): under the
+    # slot, the chamber's centre and each pocket's centre
+    probes = [v(x0s + Ls/2, H - c/2, z0s + Ws/2), v(W/2, H/2, D/2)]
+    probes += [v(p['x0'] + p['width']/2, p['y0'] + p['height']/2,
+                 D + p['depth']/2) for p in pockets.values()]
+    lines += ['', '// Pressure probes (probes in controlDict): under the slot, the '
+              'chamber\'s centre, ' + ', '.join(pockets),
+              'probeLocations (' + ' '.join(probes) + ');']
     with open('system/chamberGeometry', 'w') as out:
         out.write('\n'.join(lines) + '\n')
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 # License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
-"""Cavities to weigh, as boxes and as closed STL surfaces (cavityMass).
+"""Cavities to weigh, as boxes and as closed STL surfaces (cavityMass), and
+where and when the sand fills (fillTime).
 
 Case run/verification/packedBed, two steps: 3000 spheres of 1 mm held on a
 simple cubic lattice (y = 10-40 mm) in a 10 x 60 x 10 mm duct of 2 x 1 x 2
@@ -18,6 +19,10 @@ References, counted here from the lattice (a centre in the shape):
   fill): the 54 of its 144 cells above the bed, 0.375 exactly;
 - a surface with one triangle removed (not closed) and a missing file stop
   the run naming the cavity and the file.
+The fill fields (fillTime) on the same bed: each bed cell's bulk density is
+its four spheres' mass over its volume, zero elsewhere (1e-9); the bed's
+cells are filled at the first step and the others never (-1); a restart
+keeps the fill times it reads.
 """
 
 import os
@@ -28,6 +33,10 @@ D = 1e-3                                   # sphere diameter [m]
 RHO0 = 1e12                                # the case's (holds the bed)
 MASS = RHO0*3.141592653589793/6*D**3       # one sphere [kg]
 BOX = ((1.1, 30.1, 1.1), (8.9, 45.9, 8.9))  # mm: 6 mm above the bed's top
+PACKED = 3.141592653589793/6               # the lattice's solid fraction
+BULK = PACKED*RHO0                         # and its bulk density [kg/m^3]
+NX, NY, NZ = 5, 60, 5                      # the duct's cells (2 x 1 x 2 mm)
+STEP = 0.00025                             # the case's time step [s]
 CUT = ((1.1, 30.1), (8.9, 45.9))           # the prisms' slanted plane, in x-y
 
 
@@ -95,8 +104,9 @@ def setup(name, cavities, files):
         stl(os.path.join(surfaces, file), triangles)
     V.set_entry(case, V.CLOUD, 'cloudFunctions',
                 '{ cavities { type cavityMass; packedSolidFraction %.12g; '
-                'unfilledThreshold 0.5; cavities { %s } } }'
-                % (3.141592653589793/6, cavities))
+                'unfilledThreshold 0.5; cavities { %s } } '
+                'fill { type fillTime; bulkDensity %.12g; fillThreshold 0.5; }'
+                ' }' % (PACKED, cavities, BULK))
     return case
 
 
@@ -152,6 +162,37 @@ def main():
     V.require('the log says which cavities are unfilled',
               re.search(r'^cavityFill: .*box unfilled \(37\.5 %', log, re.M)
               is not None)
+
+    # The fill fields (fillTime): the bed's 750 cells hold four sphere
+    # centres each, the bulk density of the lattice, filled at the first
+    # step; the others are empty and never filled
+    bed = [i + NX*(j + NY*k) for i in range(NX) for j in range(10, 40)
+           for k in range(NZ)]
+    rho = V.internal_field(case, '0.0005', 'sandBulkDensity')
+    tFill = V.internal_field(case, '0.0005', 'fillTime')
+    inBed = set(bed)
+    V.check('bed cells: bulk density [kg/m^3], smallest', min(
+        rho[c] for c in bed), 4*MASS/(2e-3*1e-3*2e-3), rel_tol=1e-9)
+    V.check('  largest', max(rho[c] for c in bed), 4*MASS/(2e-3*1e-3*2e-3),
+            rel_tol=1e-9)
+    V.check('other cells: largest bulk density [kg/m^3]',
+            max(rho[c] for c in range(len(rho)) if c not in inBed), 0,
+            abs_tol=1e-9)
+    V.check('bed cells filled at the first step [s], latest',
+            max(tFill[c] for c in bed), STEP, rel_tol=1e-9)
+    V.check('  earliest', min(tFill[c] for c in bed), STEP, rel_tol=1e-9)
+    V.check('other cells: never filled (-1)',
+            max(tFill[c] for c in range(len(tFill)) if c not in inBed), -1,
+            abs_tol=1e-12)
+    # A restart keeps the fill times it reads
+    V.set_entry(case, 'system/controlDict', 'startFrom', 'latestTime')
+    V.set_entry(case, 'system/controlDict', 'endTime', 0.00075)
+    V.set_entry(case, 'system/controlDict', 'writeInterval', 1)
+    code, _ = V.run_solver(case)
+    V.require('the restart runs', code == 0)
+    tFill = V.internal_field(case, '0.00075', 'fillTime')
+    V.check('after a restart at 0.0005 s: bed cells\' fill time [s]',
+            max(tFill[c] for c in bed), STEP, rel_tol=1e-9)
 
     # A surface with a hole, and a missing file
     leaky = {'leaky.stl': box(lo, hi)[1:]}

@@ -9,13 +9,15 @@ Description
     contacts, the fast collision engine on the same law (greenSandFast), the
     shot-slot injection (shotSlotInjection), the vents'
     patch interaction (ventInteraction) and the particleHistory, cavityMass,
-    pileProfile, analyticWalls and ringShear cloud function objects.
+    fillTime, pileProfile, analyticWalls and ringShear cloud function
+    objects.
 
 \*---------------------------------------------------------------------------*/
 
 #include "basicKinematicCollidingCloud.H"
 
 #include "CavityMass.H"
+#include "FillTime.H"
 #include "GreenSandFast.H"
 #include "GreenSandPair.H"
 #include "GreenSandWall.H"
@@ -33,6 +35,7 @@ makePairModelType(GreenSandPair, basicKinematicCollidingCloud);
 makeWallModelType(GreenSandWall, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(ParticleHistory, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(CavityMass, basicKinematicCollidingCloud);
+makeCloudFunctionObjectType(FillTime, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(PileProfile, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(AnalyticWalls, basicKinematicCollidingCloud);
 makeCloudFunctionObjectType(RingShear, basicKinematicCollidingCloud);
