@@ -15,7 +15,8 @@ Writes report/:
                       pressure at the slot and the sand's mass flow
                       against time (gnuplot)
   <run>/              the run's sand and air plots (plotShot) and pictures
-                      of the sand coloured by speed (pvbatch, renderSand.py)
+                      of the sand coloured by speed (pvbatch, renderSand.py,
+                      which also saves runs/<run>/<run>.pvsm, the state)
 and prints the table.
 """
 import glob
