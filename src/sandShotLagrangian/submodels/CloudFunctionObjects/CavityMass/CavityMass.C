@@ -169,12 +169,9 @@ Foam::scalarList Foam::CavityMass<CloudType>::unfilled() const
 {
     const fvMesh& mesh = this->owner().mesh();
 
-    // The sand's solid volume in each cell of a cavity
-    scalarField solid(mesh.nCells(), Zero);
-    for (const typename CloudType::parcelType& p : this->owner())
-    {
-        solid[p.cell()] += p.nParticle()*p.volume();
-    }
+    // The cloud's own solid fraction of each cell
+    const tmp<volScalarField> ttheta(this->owner().theta());
+    const scalarField& theta = ttheta().primitiveField();
 
     scalarList fraction(names_.size(), Zero);
     scalarList volume(names_.size(), Zero);
@@ -184,7 +181,7 @@ Foam::scalarList Foam::CavityMass<CloudType>::unfilled() const
         {
             const scalar V = mesh.V()[celli];
             volume[i] += V;
-            if (solid[celli] < unfilledThreshold_*packedSolidFraction_*V)
+            if (theta[celli] < unfilledThreshold_*packedSolidFraction_)
             {
                 fraction[i] += V;
             }

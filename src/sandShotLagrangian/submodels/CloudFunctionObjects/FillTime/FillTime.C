@@ -115,13 +115,10 @@ void Foam::FillTime<CloudType>::postEvolve()
     }
     const fvMesh& mesh = this->owner().mesh();
 
+    // The cloud's own effective density: its particles' mass over each
+    // cell's volume
     scalarField& rhoBulk = sandBulkDensity_->primitiveFieldRef();
-    rhoBulk = Zero;
-    for (const typename CloudType::parcelType& p : this->owner())
-    {
-        rhoBulk[p.cell()] += p.nParticle()*p.mass();
-    }
-    rhoBulk /= mesh.V();
+    rhoBulk = this->owner().rhoEff()().primitiveField();
     sandBulkDensity_->correctBoundaryConditions();
 
     fillFraction_->primitiveFieldRef() = rhoBulk/bulkDensity_;
