@@ -2,9 +2,12 @@
 # License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
 """makeReport.py: the report of a set of chamber runs (./Allrun calls it).
 
-    ./makeReport.py [run ...]      (default: every folder in runs/)
+    ./makeReport.py [-case DIR] [-title TEXT] [-noPictures] [run ...]
+                                   (default: every folder in runs/)
 
-Writes report/:
+DIR (default: this chamber's folder) holds runs/; the report goes to
+DIR/report/ (run/patternShot's jobs use it so); -noPictures leaves out
+the per-run plots and pictures (the tests' reports). Writes report/:
   cavityMasses.md     the final sand mass and fill fraction of each pocket
                       for each vent setting, CFD-DEM beside DEM-only, the
                       sand balance and the run times
@@ -180,8 +183,20 @@ def pictures(res, out, times):
 
 
 def main():
-    os.chdir(HERE)
-    runs = sys.argv[1:] or sorted(os.path.basename(p) for p in
+    args = sys.argv[1:]
+    case, title = HERE, 'DISAMATIC chamber: sand in the pockets'
+    pics = '-noPictures' not in args
+    args = [a for a in args if a != '-noPictures']
+    while args and args[0] in ('-case', '-title'):
+        if len(args) < 2:
+            sys.exit(f'makeReport: {args[0]} needs a value')
+        if args[0] == '-case':
+            case = args[1]
+        else:
+            title = args[1]
+        args = args[2:]
+    os.chdir(case)
+    runs = args or sorted(os.path.basename(p) for p in
                                   glob.glob('runs/*') if os.path.isdir(p))
     results = [one(r) for r in runs]
     out = 'report'
@@ -199,7 +214,8 @@ def main():
     # Table
     head = ['vent setting', 'open vent groups']
     for p in pockets:
-        head += [f'{p} CFD-DEM [g]', f'{p} fill', f'{p} DEM-only [g]']
+        head += [f'{p} CFD-DEM [g]', f'{p} fill']
+        head += [f'{p} DEM-only [g]'] if dem else []
     rows = []
     for r in coupled or results:
         row = [r['run'], ' '.join(r['open'])]
@@ -210,10 +226,10 @@ def main():
             empty = r['final'].get(p + '_unfilled', 0)
             row += ['%.2f' % (1000*r['final'][p + '_mass']),
                     '%.3f' % r['final'][p + '_fill']
-                    + (' (unfilled: %.0f %%)' % (100*empty) if empty else ''),
-                    '%.2f' % (1000*d['final'][p + '_mass']) if d else '-']
+                    + (' (unfilled: %.0f %%)' % (100*empty) if empty else '')]
+            row += ['%.2f' % (1000*d['final'][p + '_mass'])] if d else []
         rows.append(row)
-    md = ['# DISAMATIC chamber: sand in the pockets', '',
+    md = [f'# {title}', '',
           f'Final sand mass and fill fraction (solid volume over pocket '
           f'volume x {results[0]["packed"]:.3g}, the packed sand\'s solid '
           f'fraction) of each pocket at t = {results[0]["time"]:g} s. '
@@ -270,6 +286,8 @@ def main():
         if r['coupled']:
             plot(r, dem_of(r), out)
             md.append(f"- ![cavity mass, {r['run']}](cavityMass-{r['run']}.png)")
+        if not pics:
+            continue
         plots = subprocess.run(
             [os.path.join(HERE, '..', 'chamberSlice', 'plotShot'),
              os.path.abspath(r['dir'])], capture_output=True, text=True)

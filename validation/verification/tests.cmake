@@ -15,7 +15,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 #   python3 validation/verification/fluidisedBed.py
 foreach(check normalImpact obliqueImpact rolling cohesion
         badInput restart parallel terminalSpeed ventFlow packedBed
-        ventBadInput disamaticVents engines ventWall cavityMass)
+        ventBadInput disamaticVents engines ventWall cavityMass
+        patternShot patternLibrary)
     add_test(NAME verification.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
@@ -45,4 +46,7 @@ set_tests_properties(verification.greenSandFast.parallel
 set_tests_properties(verification.disamaticVents PROPERTIES COST 1200
     TIMEOUT 3600 PROCESSORS 2)
 set_tests_properties(verification.parallel PROPERTIES PROCESSORS 2)
+# patternLibrary: seven shots of the library's jobs, two at a time
+set_tests_properties(verification.patternLibrary PROPERTIES COST 300
+    PROCESSORS 2)
 set_tests_properties(verification.parallel PROPERTIES COST 50)

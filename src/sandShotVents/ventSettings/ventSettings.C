@@ -427,9 +427,7 @@ Foam::scalar Foam::ventSettings::resistance
 ) const
 {
     const ventGroup& group = groups_[patchGroup_[patchi]];
-    const scalar f =
-        openFraction_.boundaryField()[patchi][facei]
-       *coverage_.boundaryField()[patchi][facei];
+    const scalar f = passFraction(patchi, facei);
     return group.linear/f + group.quadratic*magU/sqr(f);
 }
 

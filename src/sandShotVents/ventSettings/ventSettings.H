@@ -239,6 +239,16 @@ public:
             return isOpen(patchi) && coverage(patchi)[facei] > 0;
         }
 
+        //- The part of face facei of vent patch patchi that passes air:
+        //  the plugs' cover times the clogging open fraction (the insert's
+        //  own openAreaFraction apart; 0 on a face no plug covers)
+        scalar passFraction(const label patchi, const label facei) const
+        {
+            return
+                openFraction_.boundaryField()[patchi][facei]
+               *coverage_.boundaryField()[patchi][facei];
+        }
+
         //- Open face area [m^2] of group groupi (plugs' covered area, or
         //  the patches' area), summed over processors
         scalar openArea(const label groupi) const;

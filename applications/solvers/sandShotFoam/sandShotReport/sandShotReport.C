@@ -246,26 +246,32 @@ void Foam::sandShotReport::write()
         if (vents)
         {
             const ventSettings& vs = vents->vents();
-            forAll(vs.groups(), i)
+            for (const ventSettings::ventGroup& group : vs.groups())
             {
-                for (const label patchi : vs.groups()[i].patchIDs)
+                for (const label patchi : group.patchIDs)
                 {
                     // In the insert's slots: the face's superficial speed
-                    // over its open fraction (plug cover, clogging, slots)
-                    const scalarField open
-                    (
-                        vs.groups()[i].openAreaFraction
-                       *vs.openFraction(patchi)*vs.coverage(patchi)
-                    );
-                    const scalarField u
-                    (
-                        mag(alphaPhi.boundaryField()[patchi])
-                       /mesh.magSf().boundaryField()[patchi]
-                       /max(open, VSMALL)
-                    );
-                    mach = max(mach, gMax(u)/343.0);
+                    // over its open fraction (plug cover, clogging, slots),
+                    // on the faces that pass air
+                    const scalarField& flux = alphaPhi.boundaryField()[patchi];
+                    const scalarField& area =
+                        mesh.magSf().boundaryField()[patchi];
+                    forAll(flux, facei)
+                    {
+                        const scalar f = vs.passFraction(patchi, facei);
+                        if (f > 0)
+                        {
+                            mach = max
+                            (
+                                mach,
+                                mag(flux[facei])
+                               /(area[facei]*group.openAreaFraction*f*343.0)
+                            );
+                        }
+                    }
                 }
             }
+            reduce(mach, maxOp<scalar>());
         }
         maxPressureRatio_ = max(maxPressureRatio_, ratio);
         maxVentMach_ = max(maxVentMach_, mach);
