@@ -225,8 +225,10 @@ def run_foam(path, ranks):
         'mpirun', '--oversubscribe', '-np', str(ranks), 'sandShotFoam',
         '-parallel']
     out, rss = sh(cmd, path, 'log.sandShotFoam')
-    times = [float(x) for x in re.findall(r'ExecutionTime = ([0-9.e+-]+) s',
-                                          out)]
+    # the solver's wall clock at each step's end (microseconds; the
+    # ExecutionTime line's CPU seconds are printed to 10 ms)
+    times = [float(x) for x in re.findall(r'^stepClock: wall (\S+) s', out,
+                                          re.M)]
     # Collision sub-steps a fluid step, as each engine reports them
     sub = re.findall(r'^\s+(\d+) move-collide subCycles$', out, re.M) or \
         re.findall(r'greenSandFast: (\d+) sub-steps', out)

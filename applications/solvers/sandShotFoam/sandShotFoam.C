@@ -48,6 +48,9 @@ Usage
 #include "writeParticleSpin.H"
 #include "sandShotReport.H"
 
+#include <chrono>
+#include <cstdio>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -82,6 +85,10 @@ int main(int argc, char *argv[])
     scalar sandSeconds = 0;
     scalar airSeconds = 0;
     cpuTime stepTimer;
+
+    // A wall clock with microseconds for the rates of benchmarks (the
+    // ExecutionTime line's CPU seconds are printed to 10 ms at 100 s)
+    const auto wallStart = std::chrono::steady_clock::now();
 
     while (runTime.loop())
     {
@@ -152,6 +159,17 @@ int main(int argc, char *argv[])
         report.write();
 
         runTime.printExecutionTime(Info);
+
+        char clock[64];
+        std::snprintf
+        (
+            clock, sizeof(clock), "stepClock: wall %.6f s",
+            std::chrono::duration<double>
+            (
+                std::chrono::steady_clock::now() - wallStart
+            ).count()
+        );
+        Info<< clock << nl << endl;
     }
 
     report.summary();
