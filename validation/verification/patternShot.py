@@ -15,12 +15,15 @@ vent settings; a 0.06 s shot) goes through run/patternShot/Allrun:
 - every setting runs to its end and the report names the cavity in each;
 - the open area each group maps onto the wall faces equals its plugs'
   area within 1 % (the log's line), the plugs lying on snapped faces;
-- the sand balance closes and opening the bowl's vent does not lose sand.
+- the sand balance closes;
+- a calibration's coefficients file (-sand, without the drag's
+  grainDiameter) is read over the template's green sand.
 Bad input stops Allrun before the solver, naming the job's
 patternParameters and the entry (no runs/ folder made): an STL that is not
 closed, a pattern that does not cover the plate (outside the chamber), a
 plug off the walls, a setting naming an unknown group, a cavity in the
-pattern's solid (no cells), a cavity's missing STL.
+pattern's solid (no cells), a cavity's missing STL; -sand naming a file
+that is not there.
 """
 
 import math
@@ -150,10 +153,20 @@ def allrun(job, *options):
     return proc.returncode, proc.stdout
 
 
+CALIBRATED = """FoamFile { version 2.0; format ascii; class dictionary;
+           object greenSandCoefficients; }
+// a calibration's result, as sandDiscrepancy writes it (no grainDiameter)
+particleParticle { staticFriction 0.55; rollingResistance 0.25; }
+"""
+
+
 def end_to_end():
     V.header('a new pattern STL through the template')
     job = make_job('newUser')
-    rc, out = allrun(job)
+    sand = os.path.join(job, 'calibrated')
+    with open(sand, 'w') as f:
+        f.write(CALIBRATED)
+    rc, out = allrun(job, '-sand', sand)
     if rc:
         print(out[-4000:])
     V.require('Allrun ends without error', rc == 0, f'exit {rc}')
@@ -176,6 +189,17 @@ def end_to_end():
         bal, _ = V.time_series(os.path.join(job, 'runs', s), 'sandMass.dat')
         worst = max(abs(r[5]) for r in bal)
         V.bound(f'{s}: sand balance error [kg]', worst, upper=1e-9)
+        # the calibrated sand over the template's
+        coeffs = subprocess.run(
+            ['foamDictionary', '-expand', os.path.join(
+                job, 'runs', s, 'constant', 'greenSandCoefficients')],
+            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+            text=True).stdout
+        pp = re.search(r'particleParticle\s*\{([^}]*)\}', coeffs)
+        V.require(f'{s}: the calibrated sand read over the template',
+                  pp and re.search(r'staticFriction\s+0.55;', pp.group(1))
+                  and re.search(r'rollingResistance\s+0.25;', pp.group(1))
+                  and re.search(r'^grainDiameter\s', coeffs, re.M))
     report = open(os.path.join(job, 'report', 'cavityMasses.md')).read()
     # the cavity table: a row a setting, its open groups second
     rows = [l for l in report.splitlines()
@@ -218,6 +242,11 @@ def open_stl(job):
 
 def bad_input():
     V.header('bad input stops before the solver')
+    job = make_job('bad-sand-missing')
+    rc, out = allrun(job, '-sand', os.path.join(job, 'noSuchFile'))
+    V.require('-sand of a missing file: stops, names it',
+              rc != 0 and 'noSuchFile' in out
+              and not os.path.exists(os.path.join(job, 'runs')))
     expect_error('STL not closed', ['patterns/pressurePlate/file',
                                     'not a closed surface'],
                  edit_job=open_stl)
