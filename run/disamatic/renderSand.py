@@ -18,7 +18,7 @@ import sys
 from paraview.simple import (OpenFOAMReader, MergeBlocks, Calculator,
                              GetActiveViewOrCreate, Show, ColorBy,
                              GetColorTransferFunction, SaveScreenshot,
-                             GetScalarBar, Text, SaveState)
+                             GetScalarBar, Text, SaveState, Threshold)
 
 foam, outDir = sys.argv[1], sys.argv[2]
 times = [float(t) for t in sys.argv[3:]]
@@ -68,13 +68,13 @@ except AttributeError:
     pass
 view.OrientationAxesVisibility = 1
 
-def part(regions, arrays=()):
+def part(regions, arrays=(), cells=()):
     """A reader of some of the case's regions, merged to one data set."""
     r = OpenFOAMReader(FileName=foam)
     r.MeshRegions = regions
     if arrays:
         r.LagrangianArrays = list(arrays)
-    r.CellArrays = []
+    r.CellArrays = list(cells)
     return MergeBlocks(Input=r)
 
 wallsDisplay = Show(part(['patch/' + p for p in shell]), view)
@@ -82,7 +82,15 @@ wallsDisplay.ColorArrayName = [None, '']
 wallsDisplay.DiffuseColor = [0.6, 0.6, 0.65]
 wallsDisplay.Opacity = 0.15
 
-ventsDisplay = Show(part(['patch/' + p for p in vents]), view)
+# The vents: where a group is round plugs, only the faces they cover
+# (ventCoverage > 0, written at the write times); every vent face else
+ventFaces = part(['patch/' + p for p in vents], cells=['ventCoverage'])
+ventFaces.UpdatePipeline(available[-1])
+if ventFaces.CellData.GetArray('ventCoverage') is not None:
+    ventFaces = Threshold(Input=ventFaces,
+                          Scalars=['CELLS', 'ventCoverage'],
+                          LowerThreshold=1e-6, UpperThreshold=1.0)
+ventsDisplay = Show(ventFaces, view)
 ventsDisplay.ColorArrayName = [None, '']
 ventsDisplay.DiffuseColor = [0.1, 0.6, 0.2]
 ventsDisplay.Opacity = 0.6
