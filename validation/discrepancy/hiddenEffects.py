@@ -169,6 +169,14 @@ def hidden_effect_test(name):
                 failures.append('%s = %.4g, hidden %.4g: off by more than '
                                 'twice its uncertainty %.2g and 20 %%'
                                 % (key, v, truth, s))
+    # the identifiability step wrote its block: the worst-determined
+    # parameter is one of the fitted ones
+    worst = value(result, 'identifiability/worstDetermined')
+    fitted = re.findall(r'\w+', value(result, 'identifiability/parameters')
+                        or '')
+    if fitted and worst not in fitted:
+        failures.append('identifiability: worst-determined %s is not a '
+                        'fitted parameter (%s)' % (worst, fitted))
     print('  report: %s' % os.path.join(out, 'report.md'))
     if failures:
         for f in failures:
@@ -176,6 +184,84 @@ def hidden_effect_test(name):
         return 1
     print('PASS')
     return 0
+
+
+def identifiability_test():
+    """Pile height and slump spread only, mu_s,p-p and mu_r,p-p both free
+    (study identifiability; the data's friction 0.8 against the model's
+    0.6): the report gives the parameters' correlations, flags a pair
+    correlated beyond 0.9, and names the unmeasured observable of the study
+    that would shrink the worst-determined parameter's uncertainty most.
+    Checked by measuring it: a second workflow run with that observable
+    added must shrink that uncertainty by at least half the predicted
+    share."""
+    name = 'identifiability'
+    work = os.path.join(BUILD, name)
+    if os.path.exists(work):
+        shutil.rmtree(work)
+    os.makedirs(work)
+    studyDir = os.path.join(HERE, name)
+    data = os.path.join(work, 'all.csv')
+    t0 = time.time()
+    if run(['sandDiscrepancy', '-study', studyDir, '-synthesise', data,
+            '-set', 'muSpp=0.8', '-seed', '7', '-cache', STORE],
+           os.path.join(work, 'log.synthesise')):
+        raise SystemExit('hiddenEffects: -synthesise failed; see %s'
+                         % os.path.join(work, 'log.synthesise'))
+    rows = [l for l in open(data) if l.strip() and not l.startswith('#')]
+    header, rows = rows[0], rows[1:]
+    measured = ('sandPile,height,', 'slump,spread,')
+
+    def workflow(tag, extra):
+        csv = os.path.join(work, tag + '.csv')
+        with open(csv, 'w') as f:
+            f.write('# synthetic (sandDiscrepancy -synthesise, muSpp=0.8)\n'
+                    + header + ''.join(r for r in rows
+                                       if r.startswith(measured + extra)))
+        out = os.path.join(work, tag)
+        if run(['sandDiscrepancy', '-study', studyDir, '-measurements', csv,
+                '-output', out, '-cache', STORE],
+               os.path.join(work, 'log.' + tag)):
+            raise SystemExit('hiddenEffects: the workflow failed; see %s'
+                             % os.path.join(work, 'log.' + tag))
+        return os.path.join(out, 'result')
+
+    first = workflow('heightAndSpread', ())
+    worst = value(first, 'identifiability/worstDetermined')
+    pairs = re.findall(r'\(\s*(\w+)\s+(\w+)\s*\)',
+                       value(first, 'identifiability/inseparable') or '')
+    rho = float(value(first, 'identifiability/pairCorrelations/muSpp_muRpp')
+                or 'nan')
+    nxt_e = value(first, 'identifiability/nextMeasurement/experiment')
+    nxt_o = value(first, 'identifiability/nextMeasurement/observable')
+    shrink = float(value(first, 'identifiability/nextMeasurement/shrink')
+                   or 'nan')
+    failures = []
+    print('%s: correlation %.3f, inseparable %s, worst %s, next %s %s '
+          '(predicted shrink %.0f %%)' % (name, rho, pairs or 'none', worst,
+                                          nxt_e, nxt_o, 100*shrink))
+    if (abs(rho) >= 0.9) != bool(pairs):
+        failures.append('correlation %.3f but inseparable %s' % (rho, pairs))
+    if not nxt_o:
+        failures.append('no next measurement named')
+    else:
+        s1 = float(value(first, 'parameters/%s/uncertainty' % worst))
+        second = workflow('withNext', ('%s,%s,' % (nxt_e, nxt_o),))
+        s2 = float(value(second, 'parameters/%s/uncertainty' % worst))
+        got = 1 - s2/s1
+        print('  %s uncertainty %.3g -> %.3g with %s %s measured: %.0f %% '
+              'smaller (predicted %.0f %%)' % (worst, s1, s2, nxt_e, nxt_o,
+                                               100*got, 100*shrink))
+        if not got >= 0.5*shrink or shrink <= 0:
+            failures.append('measuring %s shrank %s by %.0f %%, predicted '
+                            '%.0f %%' % (nxt_o, worst, 100*got, 100*shrink))
+    print('  %.0f s; report: %s' % (time.time() - t0, os.path.join(
+        work, 'heightAndSpread', 'report.md')))
+    for f in failures:
+        print('FAIL: ' + f)
+    if not failures:
+        print('PASS')
+    return 1 if failures else 0
 
 
 def bad_input_test():
@@ -268,16 +354,19 @@ def main():
         raise SystemExit('hiddenEffects: source etc/bashrc first')
     global STORE
     STORE = store_dir()
-    names = sys.argv[1:] or list(TESTS) + ['badInput']
+    names = sys.argv[1:] or list(TESTS) + ['badInput', 'identifiability']
     os.makedirs(BUILD, exist_ok=True)
     rc = 0
     for n in names:
         if n == 'badInput':
             rc |= bad_input_test()
+        elif n == 'identifiability':
+            rc |= identifiability_test()
         elif n in TESTS:
             rc |= hidden_effect_test(n)
         else:
-            raise SystemExit('hiddenEffects: no test %s (%s, badInput)'
+            raise SystemExit('hiddenEffects: no test %s (%s, badInput, '
+                             'identifiability)'
                              % (n, ', '.join(TESTS)))
     sys.exit(rc)
 

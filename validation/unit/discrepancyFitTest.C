@@ -6,7 +6,9 @@
     (src/discrepancyFit/leastSquares): chi-square statistics against tables,
     the bounded Levenberg-Marquardt fit with Broyden updates against an
     analytic model, the explanation of a residual by candidate signatures
-    and the covariance of a straight-line fit against its closed form.
+    and the covariance of a straight-line fit against its closed form; the
+    correlations, the local sensitivities and the variance with one more
+    measurement against closed forms.
 \*---------------------------------------------------------------------------*/
 
 #include "leastSquares.H"
@@ -184,4 +186,52 @@ TEST(covariance, straightLineFitClosedForm)
     const df::Matrix C = df::covariance(J);
     EXPECT_NEAR(C(1, 1), 1/Sxx, 1e-12);
     EXPECT_NEAR(C(0, 0), sxx/(n*Sxx), 1e-12);
+}
+
+
+// Two parameters seen through their sum twice and, weakly, their
+// difference: rows (1 1), (1 1), (e' -e') give J^T J = [[2+e, 2-e],
+// [2-e, 2+e]] with e = e'^2, so their correlation is -(2-e)/(2+e), near
+// -1 (a pair the data cannot separate), and var(x0) = (2+e)/(8e). One
+// more measurement of the difference (g = (1 -1)) makes J^T J + g g^T =
+// [[3+e, 1-e], [1-e, 3+e]]; one of the sum hardly helps
+TEST(identifiability, correlationOfAnIllSeparatedPair)
+{
+    const double ep = 0.1, e = ep*ep;
+    df::Matrix J(3, 2);
+    J << 1, 1, 1, 1, ep, -ep;
+    const df::Matrix R = df::correlation(df::covariance(J));
+    EXPECT_NEAR(R(0, 1), -(2 - e)/(2 + e), 1e-12);
+    EXPECT_NEAR(R(0, 0), 1, 1e-12);
+
+    // with g = (1, -1): N = [[3+e, 1-e], [1-e, 3+e]], so
+    // (N^-1)_00 = (3+e)/((3+e)^2 - (1-e)^2)
+    df::Vector g(2);
+    g << 1, -1;
+    const double before = df::covariance(J)(0, 0);
+    const double after = df::varianceWith(J, g, 0);
+    EXPECT_NEAR(before, (2 + e)/((2 + e)*(2 + e) - (2 - e)*(2 - e)), 1e-10);
+    EXPECT_NEAR(after, (3 + e)/((3 + e)*(3 + e) - (1 - e)*(1 - e)), 1e-12);
+    // and a measurement of the sum alone hardly helps
+    g << 1, 1;
+    EXPECT_GT(df::varianceWith(J, g, 0), 0.95*before);
+}
+
+// A linear model sampled at scattered points: the slopes come back exactly
+TEST(identifiability, localSensitivitiesOfALinearModel)
+{
+    df::Matrix X(5, 2), Y(5, 2);
+    const double x0[5] = {0.5, 0.75, 0.5, 0.6, 0.3};
+    const double x1[5] = {0.4, 0.4, 0.65, 0.55, 0.2};
+    for (int i = 0; i < 5; ++i)
+    {
+        X(i, 0) = x0[i]; X(i, 1) = x1[i];
+        Y(i, 0) = 2.0 + 3.0*x0[i] - 1.5*x1[i];
+        Y(i, 1) = -1.0 + 0.25*x1[i];
+    }
+    const df::Matrix G = df::localSensitivities(X, Y);
+    EXPECT_NEAR(G(0, 0), 3.0, 1e-12);
+    EXPECT_NEAR(G(0, 1), -1.5, 1e-12);
+    EXPECT_NEAR(G(1, 0), 0.0, 1e-12);
+    EXPECT_NEAR(G(1, 1), 0.25, 1e-12);
 }

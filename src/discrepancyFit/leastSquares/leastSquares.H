@@ -24,7 +24,11 @@ Description
       linearised joint least-squares fit of the present parameters (within
       their ranges) and the effect's amplitude t >= 0 (an effect switched
       on is not switched "negative");
-    - the covariance of fitted parameters, (J^T J)^-1.
+    - the covariance of fitted parameters, (J^T J)^-1, their correlations,
+      and what one more measurement would do to a parameter's variance
+      (identifiability: which pairs the data cannot separate, which
+      observable to measure next), from sensitivities estimated on the
+      runs already made (a local linear model).
 
     The residuals of a DEM model are noisy (each run is another realisation
     of the packing), so the finite-difference steps are large (a fifth of a
@@ -322,6 +326,49 @@ inline Matrix covariance(const Matrix& J)
 {
     const Matrix N = J.transpose()*J;
     return N.completeOrthogonalDecomposition().pseudoInverse();
+}
+
+
+//- Correlations of a covariance, C_ij/sqrt(C_ii C_jj) (0 where a
+//  variance is 0)
+inline Matrix correlation(const Matrix& C)
+{
+    Matrix R = Matrix::Zero(C.rows(), C.cols());
+    for (int i = 0; i < C.rows(); ++i)
+    {
+        for (int j = 0; j < C.cols(); ++j)
+        {
+            const double d = std::sqrt(std::max(C(i, i)*C(j, j), 0.0));
+            R(i, j) = d > 0 ? C(i, j)/d : (i == j ? 1 : 0);
+        }
+    }
+    return R;
+}
+
+
+//- Sensitivities dy/dx of observables from samples of runs near a point: a
+//  local linear model y = a + G x fitted by least squares to the samples'
+//  parameters X (one row a run, scaled parameters) and observables Y (one
+//  row a run). Returns G (one row an observable); it needs more samples
+//  than parameters, spread in every direction (else the minimum-norm
+//  solution, which is 0 along a direction the runs did not move)
+inline Matrix localSensitivities(const Matrix& X, const Matrix& Y)
+{
+    Matrix A(X.rows(), X.cols() + 1);
+    A.col(0).setOnes();
+    A.rightCols(X.cols()) = X;
+    const Matrix B = A.completeOrthogonalDecomposition().solve(Y);
+    return B.bottomRows(X.cols()).transpose();
+}
+
+
+//- Variance of parameter j once one more observable is measured: with
+//  normalised residual Jacobian J and that observable's normalised
+//  sensitivities g (dy/dx over its uncertainty), ((J^T J + g g^T)^-1)_jj
+inline double varianceWith(const Matrix& J, const Vector& g, const int j)
+{
+    const Matrix N = J.transpose()*J + g*g.transpose();
+    return N.completeOrthogonalDecomposition().pseudoInverse()(j, j);
 }
 
 

@@ -558,6 +558,171 @@ void Foam::discrepancyWorkflow::summary()
 }
 
 
+void Foam::discrepancyWorkflow::identifiability()
+{
+    Info<< "sandDiscrepancy: 5. identifiability" << endl;
+    const auto& pars = current_.parameters;
+    const label m = label(pars.size());
+    md_ << "## What the measurements can tell apart, and the next "
+        << "measurement\n\n";
+    if (m == 0)
+    {
+        md_ << "No fitted parameters.\n\n";
+        writeReport();
+        return;
+    }
+
+    // Correlations of the final fit's parameters, (J^T J)^-1
+    const df::Matrix C = df::covariance(current_.J);
+    correlations_ = df::correlation(C);
+    md_ << "Correlations of the fitted parameters ((J^T J)^-1 of the final "
+        << "fit):\n\n|  |";
+    for (const auto& p : pars) md_ << ' ' << p.label_ << " |";
+    md_ << "\n|---|";
+    for (label j = 0; j < m; ++j) md_ << "---|";
+    md_ << '\n';
+    for (label i = 0; i < m; ++i)
+    {
+        md_ << "| " << pars[i].label_ << " |";
+        for (label j = 0; j < m; ++j) md_ << ' ' << num(correlations_(i, j), 2) << " |";
+        md_ << '\n';
+    }
+    md_ << '\n';
+    inseparable_.clear();
+    for (label i = 0; i < m; ++i)
+    {
+        for (label j = i + 1; j < m; ++j)
+        {
+            if (std::abs(correlations_(i, j)) >= 0.9)
+            {
+                inseparable_.emplace_back(i, j);
+                md_ << "- **" << pars[i].label_ << " and " << pars[j].label_
+                    << " cannot be told apart by these measurements** "
+                    << "(correlation " << num(correlations_(i, j), 2)
+                    << "): they move the measured observables alike, so the "
+                    << "fit trades one for the other.\n";
+            }
+        }
+    }
+    if (inseparable_.empty())
+    {
+        md_ << "No pair correlates beyond 0.9: the measurements separate "
+            << "the fitted parameters.\n";
+    }
+
+    // The worst-determined parameter: the largest uncertainty over its range
+    worst_ = 0;
+    for (label j = 1; j < m; ++j)
+    {
+        if (C(j, j) > C(worst_, worst_)) worst_ = j;
+    }
+    md_ << "\nWorst determined: " << pars[worst_].label_ << " (uncertainty "
+        << num(current_.sigma(worst_), 2) << ", "
+        << num(100*std::sqrt(std::max(C(worst_, worst_), 0.0)), 2)
+        << " % of its range before the reduced chi-square).\n\n";
+
+    // The study's observables not measured, with an assumed uncertainty
+    const auto& obs = study_.observables();
+    std::vector<label> cands;
+    for (label k = 0; k < label(obs.size()); ++k)
+    {
+        const bool measured =
+            std::find(meas_.observable.begin(), meas_.observable.end(), k)
+         != meas_.observable.end();
+        if (!measured && obs[k].syntheticUncertainty > 0) cands.push_back(k);
+    }
+
+    // Their sensitivities: a local linear model over the runs made with
+    // the final model's effects, within two finite-difference steps of it
+    std::vector<df::Vector> xs;
+    std::vector<std::vector<scalar>> ys;
+    const df::Vector x0 = current_.x;
+    const double reach = 2*study_.finiteDifferenceStep() + 1e-9;
+    for (const auto& h : res_->history())
+    {
+        const auto& s = h.first;
+        if (s.realisation != 0 || s.effectsOn.size()
+            != current_.model.effectsOn.size()) continue;
+        bool same = true;
+        for (const auto& e : current_.model.effectsOn)
+        {
+            if (!s.effectsOn.count(e.first)) same = false;
+        }
+        if (!same) continue;
+        const df::Vector x = scaledOf(pars, s);
+        if ((x - x0).cwiseAbs().maxCoeff() > reach) continue;
+        bool seen = false;
+        for (const auto& y : xs) if ((y - x).norm() < 1e-9) seen = true;
+        if (seen) continue;
+        xs.push_back(x);
+        ys.push_back(h.second);
+    }
+    next_.clear();
+    if (cands.empty())
+    {
+        md_ << "Every observable of the study is measured: to separate the "
+            << "parameters further, add an experiment to the study's "
+            << "experiments (unmeasured observables with their "
+            << "syntheticUncertainty are ranked here).\n\n";
+    }
+    else if (label(xs.size()) <= m)
+    {
+        md_ << "Only " << xs.size() << " runs near the final model: too few "
+            << "to estimate the unmeasured observables' sensitivities ("
+            << m + 1 << " needed).\n\n";
+    }
+    else
+    {
+        df::Matrix X(xs.size(), m), Y(xs.size(), cands.size());
+        for (size_t i = 0; i < xs.size(); ++i)
+        {
+            X.row(i) = xs[i].transpose();
+            for (size_t c = 0; c < cands.size(); ++c) Y(i, c) = ys[i][cands[c]];
+        }
+        const df::Matrix G = df::localSensitivities(X, Y);
+        const double before = C(worst_, worst_);
+        for (size_t c = 0; c < cands.size(); ++c)
+        {
+            const auto& o = obs[cands[c]];
+            const df::Vector g = G.row(c).transpose()/o.syntheticUncertainty;
+            const double after = df::varianceWith(current_.J, g, worst_);
+            nextMeasurement n;
+            n.experiment = o.experiment;
+            n.observable = o.name;
+            n.uncertainty = o.syntheticUncertainty;
+            n.shrink = before > 0 ? 1 - std::sqrt(std::max(after, 0.0)/before) : 0;
+            next_.push_back(n);
+        }
+        std::stable_sort(next_.begin(), next_.end(),
+            [](const nextMeasurement& a, const nextMeasurement& b)
+            { return a.shrink > b.shrink; });
+        md_ << "The study's unmeasured observables, their sensitivities from "
+            << xs.size() << " runs already made near the final model (a "
+            << "local linear model), each measured to its assumed "
+            << "uncertainty (the study's syntheticUncertainty):\n\n"
+            << "| experiment | observable | assumed uncertainty | shrinks "
+            << pars[worst_].label_ << "'s uncertainty by |\n|---|---|---|---|\n";
+        for (const auto& n : next_)
+        {
+            md_ << "| " << n.experiment << " | " << n.observable << " | "
+                << num(n.uncertainty, 2) << " | " << num(100*n.shrink, 2)
+                << " % |\n";
+        }
+        md_ << "\n**Measure next: " << next_[0].experiment << ' '
+            << next_[0].observable << "** (to " << num(next_[0].uncertainty, 2)
+            << "): it would shrink the uncertainty of " << pars[worst_].label_
+            << " by " << num(100*next_[0].shrink, 2) << " %.\n\n";
+        Info<< "  next measurement: " << next_[0].experiment << ' '
+            << next_[0].observable << " (shrinks " << pars[worst_].label_
+            << " by " << 100*next_[0].shrink << " %)" << endl;
+    }
+    md_ << "Experiments outside the study (e.g. the ring shear when the "
+        << "study has only the pile and the slump) are not ranked: add one "
+        << "to the study, unmeasured, to rank it.\n\n";
+    writeReport();
+}
+
+
 void Foam::discrepancyWorkflow::writeResult() const
 {
     {
@@ -609,6 +774,55 @@ void Foam::discrepancyWorkflow::writeResult() const
             os.endBlock();
         }
         os.endBlock();
+        os.beginBlock("identifiability");
+        {
+            const auto& pars = current_.parameters;
+            wordList names(pars.size());
+            forAll(names, j)
+            {
+                std::string key(pars[j].label_);
+                std::replace(key.begin(), key.end(), '/', '_');
+                names[j] = key;
+            }
+            os.writeEntry("parameters", names);
+            List<scalarList> corr(pars.size());
+            forAll(corr, i)
+            {
+                corr[i].setSize(pars.size());
+                forAll(corr[i], j) corr[i][j] = correlations_(i, j);
+            }
+            os.writeEntry("correlations", corr);
+            os.beginBlock("pairCorrelations");
+            forAll(names, i)
+            {
+                for (label j = i + 1; j < names.size(); ++j)
+                {
+                    os.writeEntry(word(names[i] + '_' + names[j]), corr[i][j]);
+                }
+            }
+            os.endBlock();
+            List<wordList> pairs(inseparable_.size());
+            forAll(pairs, k)
+            {
+                pairs[k] = wordList
+                ({
+                    names[inseparable_[k].first],
+                    names[inseparable_[k].second]
+                });
+            }
+            os.writeEntry("inseparable", pairs);
+            if (worst_ >= 0) os.writeEntry("worstDetermined", names[worst_]);
+            if (next_.size())
+            {
+                os.beginBlock("nextMeasurement");
+                os.writeEntry("experiment", next_[0].experiment);
+                os.writeEntry("observable", next_[0].observable);
+                os.writeEntry("uncertainty", next_[0].uncertainty);
+                os.writeEntry("shrink", next_[0].shrink);
+                os.endBlock();
+            }
+        }
+        os.endBlock();
         os.writeEntry("runsMade", runner_.nRun());
         os.writeEntry("runSeconds", runner_.runSeconds());
     }
@@ -641,6 +855,7 @@ void Foam::discrepancyWorkflow::run()
     for (label round = 0; candidateRound(round); ++round)
     {}
     summary();
+    identifiability();
     writeResult();
     writeCases();
 

@@ -18,8 +18,11 @@ Description
        (candidateTable) and the best named when it explains enough of it;
     4. addEffect: the named effect added and fitted with the coefficients,
        the gap before and after; then 3. again, up to maxEffects;
-    5. summary, the result dictionary (writeResult) and the final model's
-       case dictionaries (writeCases).
+    5. summary; identifiability: the fitted parameters' correlations, the
+       pairs the data cannot separate, the unmeasured observable that
+       would shrink the worst-determined parameter's uncertainty most;
+       the result dictionary (writeResult) and the final model's case
+       dictionaries (writeCases).
 
 SourceFiles
     discrepancyWorkflow.C
@@ -87,6 +90,18 @@ class discrepancyWorkflow
         std::vector<std::pair<std::string, discrepancyFit::Vector>> stages_;
 
         std::string conclusion_;
+
+        //- What the data can tell apart (identifiability)
+        struct nextMeasurement
+        {
+            word experiment, observable;
+            scalar uncertainty = 0;     // assumed: the study's syntheticUncertainty
+            scalar shrink = 0;          // of the worst parameter's uncertainty
+        };
+        discrepancyFit::Matrix correlations_;
+        std::vector<std::pair<label, label>> inseparable_;
+        label worst_ = -1;
+        std::vector<nextMeasurement> next_;
 
 
     // A round of candidate effects
@@ -164,6 +179,12 @@ class discrepancyWorkflow
 
         //- 5. The summary section and plot
         void summary();
+
+        //- The fitted parameters' correlations, the pairs the data
+        //  cannot separate, and which unmeasured observable of the study
+        //  would shrink the worst-determined parameter's uncertainty most
+        //  (sensitivities from the runs already made)
+        void identifiability();
 
         //- The machine-readable result dictionary
         void writeResult() const;

@@ -88,6 +88,11 @@ class residuals
     const measurements& meas_;
     caseRunner& runner_;
 
+    //- Every state evaluated and all its observables (measured or not), in
+    //  order: the runs the identifiability step estimates sensitivities on
+    mutable std::vector<std::pair<discrepancyStudy::state,
+        std::vector<scalar>>> history_;
+
 public:
 
     residuals
@@ -115,6 +120,10 @@ public:
     ) const
     {
         const auto all = runner_.evaluate(states, why);
+        for (size_t s = 0; s < states.size(); ++s)
+        {
+            history_.emplace_back(states[s], all[s]);
+        }
         std::vector<discrepancyFit::Vector> r;
         for (const auto& a : all)
         {
@@ -126,6 +135,11 @@ public:
         return r;
     }
 
+    const std::vector<std::pair<discrepancyStudy::state,
+        std::vector<scalar>>>& history() const
+    {
+        return history_;
+    }
     discrepancyFit::Vector operator()
     (
         const discrepancyStudy::state& m,
