@@ -361,6 +361,13 @@ def main():
         if front <= 0:
             fail(params, f"patterns/{plate}: the pattern fills the chamber's"
                  f" depth (it reaches the other plate)")
+        behind = zmax - D if plate == 'pressurePlate' else -zmin
+        back = hi[2]/mm - D if plate == 'pressurePlate' else -lo[2]/mm
+        if behind < 0.5*c:
+            fail(params, f"patterns/{plate}: the pattern's back lies "
+                 f"{back:.3g} mm behind the plate's face; it must "
+                 f"lie at least 1.5 cells ({1.5*c:g} mm) behind its deepest "
+                 f"recess")
         pattern_tris[plate] = [tuple(tuple(q/mm for q in p) for p in t)
                                for t in tris]
         name = PATTERN[plate]
