@@ -22,8 +22,8 @@ Bad input stops Allrun before the solver, naming the job's
 patternParameters and the entry (no runs/ folder made): an STL that is not
 closed, a pattern that does not cover the plate (outside the chamber), a
 plug off the walls, a setting naming an unknown group, a cavity in the
-pattern's solid (no cells), a cavity's missing STL; -sand naming a file
-that is not there.
+pattern's solid (no cells), a pattern whose back is too thin, a cavity's
+missing STL; -sand naming a file that is not there.
 """
 
 import math
@@ -37,7 +37,7 @@ import verification as V
 
 TEMPLATE = os.path.join(V.ROOT, 'run', 'patternShot')
 sys.path.insert(0, TEMPLATE)
-from patternSurfaces import write_stl, read_stl      # noqa: E402
+from patternSurfaces import write_stl, read_stl, box     # noqa: E402
 
 W, H, D = 96, 64, 40
 BOWL = (28, 24, 14, 12)        # centre x, y, radius, depth [mm]
@@ -264,6 +264,11 @@ def bad_input():
                  edit_job=lambda job: write_stl(
                      os.path.join(job, 'bowl.stl'),
                      prism(60, 20, 6, -BOWL[3] - 12, -BOWL[3] - 4), 'bowl'))
+    expect_error('pattern too thin', ['patterns/pressurePlate',
+                                      "the pattern's back lies 4 mm"],
+                 edit_job=lambda job: write_stl(
+                     os.path.join(job, 'myPattern.stl'),
+                     box((-8, -8, -4), (W + 8, H + 8, 0)), 'myPattern'))
     expect_error('cavity STL missing', ['cavities/bowl/surface',
                                         'no STL file'],
                  edit_job=lambda job: os.remove(os.path.join(job, 'bowl.stl')))
