@@ -172,8 +172,10 @@ def hidden_effect_test(name):
     # the identifiability step wrote its block: the worst-determined
     # parameter is one of the fitted ones
     worst = value(result, 'identifiability/worstDetermined')
-    fitted = re.findall(r'\w+', value(result, 'identifiability/parameters')
-                        or '')
+    listed = value(result, 'identifiability/parameters') or ''
+    # the names inside the list's parentheses (OpenFOAM writes "2(a b)")
+    fitted = re.findall(r'[A-Za-z_]\w*',
+                        listed[listed.find('(') + 1:listed.rfind(')')])
     if fitted and worst not in fitted:
         failures.append('identifiability: worst-determined %s is not a '
                         'fitted parameter (%s)' % (worst, fitted))
