@@ -26,10 +26,9 @@ def main():
     faces = {m.group(1): int(re.search(r'nFaces\s+(\d+)', m.group(2)).group(1))
              for m in re.finditer(r'\n    (\w+)\n    \{(.*?)\}', text, re.S)}
     log = open(os.path.join(mesh, 'log.topoSet')).read()
+    # topoSet's "cellSet <name> now size <n>" (its last size of each set)
     size = {m.group(1): int(m.group(2)) for m in
-            re.finditer(r'Set (\w+) now size (\d+)', log, re.I)}
-    size.update({m.group(1): int(m.group(2)) for m in
-                 re.finditer(r'Set\s+(\w+)\s+now size\s+(\d+)', log)})
+            re.finditer(r'Set\s+(\w+)\s+now size\s+(\d+)', log)}
     groups = re.findall(r'^    (\w+)\n    \{\n        patches     \((\w+)\);',
                         open(os.path.join(mesh, 'constant/ventGroups')).read(),
                         re.M)

@@ -106,20 +106,28 @@ def value(result, entry):
     return out.stdout.strip()
 
 
-def hidden_effect_test(name):
-    study, synth, seed, expected, hidden = TESTS[name]
+def synthesise(name, study, options, seed):
+    """A fresh work folder for test `name` and its synthetic measurements
+    (sandDiscrepancy -synthesise from the study's cases with `options`):
+    (work folder, study folder, measurements file)."""
     work = os.path.join(BUILD, name)
     if os.path.exists(work):
         shutil.rmtree(work)
     os.makedirs(work)
     studyDir = os.path.join(HERE, study)
     data = os.path.join(work, 'measurements.csv')
-    t0 = time.time()
     if run(['sandDiscrepancy', '-study', studyDir, '-synthesise', data,
-            '-seed', str(seed), '-cache', STORE] + synth,
+            '-seed', str(seed), '-cache', STORE] + list(options),
            os.path.join(work, 'log.synthesise')):
         raise SystemExit('hiddenEffects: -synthesise failed; see %s'
                          % os.path.join(work, 'log.synthesise'))
+    return work, studyDir, data
+
+
+def hidden_effect_test(name):
+    study, synth, seed, expected, hidden = TESTS[name]
+    t0 = time.time()
+    work, studyDir, data = synthesise(name, study, synth, seed)
     out = os.path.join(work, 'result')
     if run(['sandDiscrepancy', '-study', studyDir, '-measurements', data,
             '-output', out, '-cache', STORE],
@@ -198,18 +206,8 @@ def identifiability_test():
     added must shrink that uncertainty by at least half the predicted
     share."""
     name = 'identifiability'
-    work = os.path.join(BUILD, name)
-    if os.path.exists(work):
-        shutil.rmtree(work)
-    os.makedirs(work)
-    studyDir = os.path.join(HERE, name)
-    data = os.path.join(work, 'all.csv')
     t0 = time.time()
-    if run(['sandDiscrepancy', '-study', studyDir, '-synthesise', data,
-            '-set', 'muSpp=0.8', '-seed', '7', '-cache', STORE],
-           os.path.join(work, 'log.synthesise')):
-        raise SystemExit('hiddenEffects: -synthesise failed; see %s'
-                         % os.path.join(work, 'log.synthesise'))
+    work, studyDir, data = synthesise(name, name, ['-set', 'muSpp=0.8'], 7)
     rows = [l for l in open(data) if l.strip() and not l.startswith('#')]
     header, rows = rows[0], rows[1:]
     measured = ('sandPile,height,', 'slump,spread,')
