@@ -33,9 +33,10 @@ uses the measured sigma, so the tolerance is 10 %.
 
 Cohesion is not checked here: with the net load (frictionLoad net) W 0
 against 1 J/m^2 moved tau/sigma within the scatter (2026-12-15); with the
-adhesive load, the default, the cohesion adds to the contacts' strength,
-but no measurement of its intercept over three values of W is in the
-suite yet. The slump test checks cohesion.
+adhesive load, the default, the intercept rises from W 0 to 0.5 J/m^2 but
+not further to 1 (run/calibration/README.md): the more cohesive fills are
+looser and still compacting when the stages are read, so the check waits
+for a pre-shear. The slump test checks cohesion.
 """
 import math
 import os
