@@ -21,6 +21,11 @@ noise of each observable's stated uncertainty), runs the workflow on them
                      effect
   negativeControl    calibration study, data from the present model itself:
                      names no effect
+  outsideLibrary     calibration study against data whose slump mould was
+                     lifted at half the case's speed (study slowLift; no
+                     coefficient or effect of the library is a lift speed):
+                     names no effect, reports a discrepancy outside the
+                     library and the slump's early spread as where it sits
   airCoupling        chamber study (DEM only) against pocket masses of a
                      coupled shot under the three vent settings: names
                      airCoupling, chi-square down by >= 70 %
@@ -67,8 +72,10 @@ def store_dir():
             h.update(str(os.path.getmtime(b)).encode())
     return os.path.join(BUILD, 'store-' + h.hexdigest()[:12])
 
-# test: (study, synthesise options, seed, expected effect or None,
-#        hidden parameter (result key, true value) or None).
+# test: (study, synthesise options, seed, expected effect, None (none
+#        named) or OUTSIDE (none named, a discrepancy outside the library),
+#        hidden parameter (result key, true value) or None[, the study the
+#        data are synthesised from, where it is not the study itself]).
 # The hidden values are the chamber's own (mu_r,p-p 0.3, mu_r,p-w 0.2,
 # run/disamatic/constant/greenSandCoefficients), cohesion at the library's
 # probe value (0.5 J/m^2: the chamber's 0.05 hardly shows in these tests)
@@ -86,6 +93,7 @@ TESTS = {
     'miscalibration': ('calibration', ['-set', 'muRpw=0.35'], 4, None,
                        ('muRpw', 0.35)),
     'negativeControl': ('calibration', [], 5, None, None),
+    'outsideLibrary': ('calibration', [], 7, 'OUTSIDE', None, 'slowLift'),
     'airCoupling': ('chamber', ['-switchOn', 'airCoupling'], 6,
                     'airCoupling', None),
 }
@@ -124,10 +132,18 @@ def synthesise(name, study, options, seed):
     return work, studyDir, data
 
 
+# Where the outsideLibrary test's hidden change acts (the slump's lift
+# speed: 23.6 mm less early spread, 2.8 mm less slump, 1.8 mm less spread
+# at 0.1 against 0.2 m/s; test size, 2026-12-21)
+OUTSIDE_WHERE = 'slump/spreadEarly'
+
+
 def hidden_effect_test(name):
-    study, synth, seed, expected, hidden = TESTS[name]
+    study, synth, seed, expected, hidden = TESTS[name][:5]
+    source = TESTS[name][5] if len(TESTS[name]) > 5 else study
     t0 = time.time()
-    work, studyDir, data = synthesise(name, study, synth, seed)
+    work, _, data = synthesise(name, source, synth, seed)
+    studyDir = os.path.join(HERE, study)
     out = os.path.join(work, 'result')
     if run(['sandDiscrepancy', '-study', studyDir, '-measurements', data,
             '-output', out, '-cache', STORE],
@@ -144,7 +160,9 @@ def hidden_effect_test(name):
     reduction = 1 - chi2['final']/chi2['present']
     print('%s: %s; hidden %s; named %s; chi-square %.4g -> %.4g (re-'
           'calibrated %.4g), %.0f %% smaller; %s runs made, %.0f s'
-          % (name, study, ' '.join(synth) or '(nothing)',
+          % (name, study,
+             ' '.join(synth) or (source != study and 'the data of study '
+                                 + source) or '(nothing)',
              ', '.join(named) or 'none', chi2['present'], chi2['final'],
              chi2['recalibrated'], 100*reduction,
              value(result, 'runsMade'), seconds))
@@ -152,6 +170,21 @@ def hidden_effect_test(name):
     if expected is None:
         if named:
             failures.append('named %s, expected none' % named)
+    elif expected == 'OUTSIDE':
+        if named:
+            failures.append('named %s, expected none (the hidden change is '
+                            'no effect of the library)' % named)
+        outside = value(result, 'outsideLibrary')
+        where = re.findall(r'"([^"]+)"', value(result, 'unexplained') or '')
+        print('  outside the library: %s; the gap sits in %s'
+              % (outside, ', '.join(where) or 'no observable'))
+        if outside != 'true':
+            failures.append('the result does not report a discrepancy '
+                            'outside the library (outsideLibrary %s)'
+                            % outside)
+        if OUTSIDE_WHERE not in where:
+            failures.append('the gap is not placed in %s (%s)'
+                            % (OUTSIDE_WHERE, where))
     else:
         if named[:1] != [expected]:
             failures.append('named %s, expected %s first'

@@ -1,6 +1,7 @@
 # sandShotFoam discrepancy workflow checks (hiddenEffects.py): the workflow
 # (sandDiscrepancy) on synthetic measurements in which an effect is hidden,
-# a coefficient mis-calibrated, nothing hidden (negative control), the
+# a coefficient mis-calibrated, nothing hidden (negative control), a change
+# outside the effects library (a slower slump lift), the
 # chamber's vent settings DEM-only against coupled data; and its bad-input
 # errors. The unit tests of its numerics are unit.chiSquare.*,
 # unit.levenbergMarquardt.*, unit.explainResidual.*, unit.covariance.*.
@@ -12,7 +13,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # they run one after another in this order.
 set(previous "")
 foreach(check badInput negativeControl rollingResistance cohesion
-        miscalibration rollingWall airCoupling)
+        miscalibration outsideLibrary rollingWall airCoupling)
     add_test(NAME discrepancy.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/discrepancy/hiddenEffects.py ${check})

@@ -225,10 +225,65 @@ bool Foam::discrepancyWorkflow::candidateRound(const label round)
            << "outside the library";
         conclusion_ = os.str();
         md_ << "**" << conclusion_ << "**.\n\n";
+        outsideLibrary(cands);
         return false;
     }
 
     return addEffect(cands[best], points[cands[best].at], round);
+}
+
+
+void Foam::discrepancyWorkflow::outsideLibrary
+(
+    const std::vector<candidate>& cands
+)
+{
+    // Said plainly for the engineer who reads the report: the nearest term
+    // is not the cause, where the gap sits, and where to look instead
+    outsideLibrary_ = true;
+    const candidate* nearest = nullptr;
+    for (const auto& c : cands)
+    {
+        if (c.probed && (!nearest || c.x.explained > nearest->x.explained))
+        {
+            nearest = &c;
+        }
+    }
+    std::vector<std::pair<double, label>> gap;
+    for (label i = 0; i < N_; ++i)
+    {
+        if (std::abs(current_.r(i)) > 2)
+        {
+            gap.push_back({-std::abs(current_.r(i)), i});
+        }
+    }
+    std::sort(gap.begin(), gap.end());
+
+    md_ << "**What this means.** The measurements disagree with the model "
+        << "and no effect of the library can close the gap";
+    if (nearest)
+    {
+        md_ << ": the nearest, " << nearest->e->name << ", would remove "
+            << num(100*nearest->x.explained, 2) << " % of it, less than the "
+            << num(100*study_.minExplained(), 2) << " % an effect must "
+            << "explain, so it is not named as the cause";
+    }
+    md_ << ". The gap sits in";
+    for (size_t k = 0; k < gap.size(); ++k)
+    {
+        const auto& o = study_.observables()[meas_.observable[gap[k].second]];
+        unexplained_.push_back(o.experiment + '/' + o.name);
+        md_ << (k ? (k + 1 == gap.size() ? " and " : ", ") : " ")
+            << o.experiment << '/' << o.name << " ("
+            << num(current_.r(gap[k].second), 2) << " uncertainties)";
+    }
+    if (gap.empty()) md_ << " no single observable: it is spread over all";
+    md_ << ". Look for what neither the model nor its library holds: the "
+        << "experiment as it was run against its case here (its geometry, "
+        << "its procedure, its sand), or an effect to add to the library. "
+        << "The re-calibrated "
+        << "coefficients were fitted to data that carry this gap: use them "
+        << "with care.\n\n";
 }
 
 
@@ -731,6 +786,15 @@ void Foam::discrepancyWorkflow::writeResult() const
            << meas_.file << nl << nl;
         os.writeEntry("conclusion", string(conclusion_));
         os.writeEntry("namedEffects", wordList(named_.begin(), named_.end()));
+        os.writeEntry
+        (
+            "outsideLibrary", word(outsideLibrary_ ? "true" : "false")
+        );
+        os.writeEntry
+        (
+            "unexplained",
+            List<string>(unexplained_.begin(), unexplained_.end())
+        );
         os.beginBlock("chiSquare");
         os.writeEntry("observables", N_);
         os.writeEntry("present", chi2Present_);

@@ -91,6 +91,11 @@ class discrepancyWorkflow
 
         std::string conclusion_;
 
+        //- A discrepancy outside the library, and the observables it
+        //  sits in (more than 2 uncertainties off)
+        bool outsideLibrary_ = false;
+        std::vector<std::string> unexplained_;
+
         //- What the data can tell apart (identifiability)
         struct nextMeasurement
         {
@@ -145,6 +150,9 @@ class discrepancyWorkflow
         //- 3. One round of candidate effects (and 4. when one is named);
         //  false when the workflow stops
         bool candidateRound(const label round);
+
+        //- What a discrepancy outside the library means, said plainly
+        void outsideLibrary(const std::vector<candidate>& cands);
 
         //- The probe runs' linearisation points: the model as it is now
         //  and, in the first round, the present model too
