@@ -29,7 +29,18 @@ noise of each observable's stated uncertainty), runs the workflow on them
   airCoupling        chamber study (DEM only) against pocket masses of a
                      coupled shot under the three vent settings: names
                      airCoupling, chi-square down by >= 70 %
-  badInput           malformed measurement files and studies: each stops
+  ventResistance     chamberVents study (coupled, vents without inserts)
+                     against the chamber's pressure and the lower pocket's
+                     sand against time and the pockets' sand at the end,
+                     vent settings 1 and 3, with the inserts (10 % open
+                     area) hidden: names ventResistance, chi-square down by
+                     >= 70 %, the open area within twice its uncertainty or
+                     20 %; the report plots the series
+  ventClogging       chamberClogging study (the same with the inserts),
+                     clogging hidden (coverageFactor 1): names ventClogging
+                     and recovers the coverage factor in the same way
+  badInput           malformed measurement files and studies (series
+                     included): each stops
                      with an error naming the file and the entry (no runs)
 
   hiddenEffects.py rollingResistance      one test (names above)
@@ -96,6 +107,10 @@ TESTS = {
     'outsideLibrary': ('calibration', [], 7, 'OUTSIDE', None, 'slowLift'),
     'airCoupling': ('chamber', ['-switchOn', 'airCoupling'], 6,
                     'airCoupling', None),
+    'ventResistance': ('chamberVents', ['-set', 'openArea=0.1'], 8,
+                       'ventResistance', ('ventResistance_openArea', 0.1)),
+    'ventClogging': ('chamberClogging', ['-set', 'coverage=1'], 9,
+                     'ventClogging', ('ventClogging_coverage', 1.0)),
 }
 
 
@@ -220,6 +235,18 @@ def hidden_effect_test(name):
     if fitted and worst not in fitted:
         failures.append('identifiability: worst-determined %s is not a '
                         'fitted parameter (%s)' % (worst, fitted))
+    # a measured time series is plotted against the simulated ones
+    expanded = subprocess.run(['foamDictionary', '-expand',
+                               os.path.join(studyDir, 'studyDict')],
+                              stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, text=True).stdout
+    hasSeries = re.search(r'\bvalue\s+series\s*;', expanded)
+    if hasSeries:
+        plots = sorted(p for p in os.listdir(out)
+                       if p.startswith('series-') and p.endswith('.png'))
+        print('  series plotted: %s' % (', '.join(plots) or 'none'))
+        if not plots:
+            failures.append('the report plots no measured time series')
     print('  report: %s' % os.path.join(out, 'report.md'))
     if failures:
         for f in failures:
@@ -327,8 +354,15 @@ def bad_input_test():
 
     good = 'sandPile,height,0.015,0.001\n'
     cases = [
-        ('five fields', study, csv('a.csv', 'sandPile,height,0.01,0.001,7\n'),
-         ['a.csv line 2', '5 fields']),
+        ('six fields', study,
+         csv('a.csv', 'sandPile,height,0.1,0.01,0.001,7\n'),
+         ['a.csv line 2', '6 fields']),
+        ('time not in the series', study,
+         csv('l.csv', good + 'sandPile,height,0.05,0.015,0.001\n'),
+         ['l.csv line 3', 'no time 0.05', 'height']),
+        ('time not a number', study,
+         csv('m.csv', 'sandPile,height,abc,0.015,0.001\n'),
+         ['m.csv line 2', "time 'abc'"]),
         ('unknown observable', study,
          csv('b.csv', good + 'sandPile,heigth,0.01,0.001\n'),
          ['b.csv line 3', 'no observable heigth']),
@@ -357,6 +391,11 @@ def bad_input_test():
         ('negative significance', bad_study('s6', 'significance    0.01;',
                                             'significance    -0.01;'),
          csv('k.csv', good), ['studyDict', 'significance']),
+        ('series times not increasing',
+         bad_study('s7', 'column 2; value final;',
+                   'column 2; value series; times (0.2 0.1);'),
+         csv('n.csv', good), ['studyDict', 'times of the series height',
+                              'do not increase']),
     ]
     failures = 0
     for what, st, meas, words in cases:

@@ -2,8 +2,9 @@
 # (sandDiscrepancy) on synthetic measurements in which an effect is hidden,
 # a coefficient mis-calibrated, nothing hidden (negative control), a change
 # outside the effects library (a slower slump lift), the
-# chamber's vent settings DEM-only against coupled data; and its bad-input
-# errors. The unit tests of its numerics are unit.chiSquare.*,
+# chamber's vent settings DEM-only against coupled data, the vent inserts'
+# resistance and clogging hidden in the coupled shot's pressure and pocket
+# fill against time; and its bad-input errors. The unit tests of its numerics are unit.chiSquare.*,
 # unit.levenbergMarquardt.*, unit.explainResidual.*, unit.covariance.*.
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
@@ -13,7 +14,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # they run one after another in this order.
 set(previous "")
 foreach(check badInput negativeControl rollingResistance cohesion
-        miscalibration outsideLibrary rollingWall airCoupling)
+        miscalibration outsideLibrary rollingWall airCoupling ventResistance
+        ventClogging)
     add_test(NAME discrepancy.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/discrepancy/hiddenEffects.py ${check})

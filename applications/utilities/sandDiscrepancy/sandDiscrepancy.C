@@ -146,8 +146,11 @@ static void synthesise
                 << " has no syntheticUncertainty (> 0) to synthesise "
                 << "with" << exit(FatalError);
         }
-        os << o.experiment << ',' << o.name << ','
-           << y[i] + o.syntheticUncertainty*normal(rng) << ','
+        // a point of a series: its time in a column of its own
+        os << o.experiment << ','
+           << (o.series.empty() ? o.name : o.series) << ',';
+        if (!o.series.empty()) os << o.time << ',';
+        os << y[i] + o.syntheticUncertainty*normal(rng) << ','
            << o.syntheticUncertainty << '\n';
     }
     Info<< "sandDiscrepancy: wrote " << out << " (" << study.describe(m)
@@ -172,7 +175,8 @@ int main(int argc, char *argv[])
     argList::addOption
     (
         "measurements", "file",
-        "CSV: experiment,observable,value,uncertainty (SI units)"
+        "CSV: experiment,observable,value,uncertainty (SI units); a point "
+        "of a time series: experiment,observable,time,value,uncertainty"
     );
     argList::addOption("output", "dir", "report folder (default <study>/result)");
     argList::addOption("cache", "dir", "run store (default <output>/runs)");

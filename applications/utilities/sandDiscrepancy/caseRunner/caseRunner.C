@@ -142,6 +142,68 @@ Foam::fileName Foam::caseRunner::runDir
 }
 
 
+std::vector<std::string> Foam::caseRunner::matchingEntries
+(
+    const job& j,
+    const discrepancyStudy::edit& e
+) const
+{
+    // The entry's path, with a component * standing for every sub-
+    // dictionary there (e.g. groups/*/resistance/openAreaFraction: each vent
+    // group's insert, however the case wrote them); the paths that exist
+    const std::string inClone = "cd " + quoted(j.dir) + " && ";
+    std::vector<std::string> paths{""};
+    std::istringstream is(e.entry);
+    std::string part;
+    while (std::getline(is, part, '/'))
+    {
+        std::vector<std::string> next;
+        for (const std::string& p : paths)
+        {
+            if (part != "*")
+            {
+                next.push_back(p.empty() ? part : p + '/' + part);
+                continue;
+            }
+            const fileName keys = j.dir/"keywords.tmp";
+            if
+            (
+                shell
+                (
+                    inClone + "foamDictionary -keywords "
+                  + (p.empty() ? std::string() : "-entry " + quoted(p) + ' ')
+                  + quoted(e.file) + " > " + quoted(keys) + " 2> /dev/null"
+                )
+            )
+            {
+                continue;
+            }
+            std::istringstream ks(readText(keys));
+            std::string k;
+            while (ks >> k) next.push_back(p.empty() ? k : p + '/' + k);
+            rm(keys);
+        }
+        paths = next;
+    }
+    std::vector<std::string> found;
+    for (const std::string& p : paths)
+    {
+        if
+        (
+            !shell
+            (
+                inClone + "foamDictionary -entry " + quoted(p) + ' '
+              + quoted(e.file) + " > /dev/null 2>&1"
+            )
+        )
+        {
+            found.push_back(p);
+        }
+    }
+    return found;
+}
+
+
 void Foam::caseRunner::prepare(const job& j) const
 {
     const fileName& src = j.x->caseDir;
@@ -182,15 +244,9 @@ void Foam::caseRunner::prepare(const job& j) const
         // From the clone: $FOAM_CASE in its #include lines is the clone
         const std::string inClone = "cd " + quoted(j.dir) + " && ";
         const fileName file = j.dir/e.file;
+        const std::vector<std::string> entries = matchingEntries(j, e);
         // The entry must be there: -set would add a misspelt one silently
-        if
-        (
-            shell
-            (
-                inClone + "foamDictionary -entry " + quoted(e.entry) + ' '
-              + quoted(e.file) + " > /dev/null 2>&1"
-            )
-        )
+        if (entries.empty())
         {
             FatalErrorInFunction
                 << "experiment " << j.x->name << ": there is no entry "
@@ -198,20 +254,23 @@ void Foam::caseRunner::prepare(const job& j) const
                 << " (named in " << study_.dictFile() << ')'
                 << exit(FatalError);
         }
-        if
-        (
-            shell
-            (
-                inClone + "foamDictionary -entry " + quoted(e.entry)
-              + " -set " + quoted(e.value) + ' ' + quoted(e.file)
-              + " > /dev/null"
-            )
-        )
+        for (const std::string& entry : entries)
         {
-            FatalErrorInFunction
-                << "experiment " << j.x->name << ": foamDictionary could not"
-                << " set " << e.entry << " to " << e.value << " in " << file
-                << exit(FatalError);
+            if
+            (
+                shell
+                (
+                    inClone + "foamDictionary -entry " + quoted(entry)
+                  + " -set " + quoted(e.value) + ' ' + quoted(e.file)
+                  + " > /dev/null"
+                )
+            )
+            {
+                FatalErrorInFunction
+                    << "experiment " << j.x->name << ": foamDictionary "
+                    << "could not set " << entry << " to " << e.value
+                    << " in " << file << exit(FatalError);
+            }
         }
     }
     std::ofstream(j.dir/"key") << j.key;
@@ -240,6 +299,7 @@ void Foam::caseRunner::readObservables(const job& j) const
         double value = 0, maxValue = -GREAT;
         label n = 0;
         bool sawRow = false;
+        double tLast = -GREAT, vLast = 0;     // the row before, for `at`
         while (std::getline(is, line))
         {
             std::istringstream ls(line);
@@ -261,6 +321,23 @@ void Foam::caseRunner::readObservables(const job& j) const
             {
                 value = v; n = 1;
             }
+            else if (o.reduction == "at")
+            {
+                // linear between the rows either side of the time; a row
+                // within a relative 1e-6 of it is at it (a run's last
+                // time step ends on its end time only to round-off)
+                const double tol = 1e-6*std::max(std::abs(o.time), 1e-3);
+                if (n == 0 && t >= o.time - tol)
+                {
+                    value =
+                        tLast > -GREAT && t > o.time + tol
+                      ? vLast + (v - vLast)*(o.time - tLast)/(t - tLast)
+                      : v;
+                    n = t <= o.time + tol || tLast > -GREAT;
+                }
+                tLast = t;
+                vLast = v;
+            }
             else if (t >= o.from && t <= o.to)
             {
                 value += v; maxValue = std::max(maxValue, v); ++n;
@@ -271,6 +348,8 @@ void Foam::caseRunner::readObservables(const job& j) const
             FatalErrorInFunction
                 << "observable " << o.name << ": no data rows in " << f
                 << (o.reduction == "final" ? "" : " in its time window")
+                << (o.reduction == "at" ? " (the series' time is beyond "
+                    "the run's rows or before its first)" : "")
                 << exit(FatalError);
         }
         if (o.reduction == "mean") value /= n;
@@ -426,10 +505,18 @@ std::vector<std::vector<Foam::scalar>> Foam::caseRunner::evaluate
             << std::endl;
     }
 
-    // The observables, in the study's order (a stored run read again from
-    // its files when the study has observables the store has not)
+    // The observables, in the study's order. A stored run is read again
+    // from its files once: the store's key is the run's edits, not how this
+    // study reads its observables (a series' window, a column)
     std::map<std::string, const job*> jobOf;
-    for (const job& j : jobs) jobOf[j.dir] = &j;
+    for (const job& j : jobs)
+    {
+        jobOf[j.dir] = &j;
+        if (refreshed_.insert(j.dir).second && !isFile(j.dir/"failed"))
+        {
+            readObservables(j);
+        }
+    }
     std::vector<std::vector<scalar>> result(states.size());
     for (size_t s = 0; s < states.size(); ++s)
     {

@@ -29,6 +29,8 @@ SourceFiles
 
 #include "discrepancyStudy.H"
 
+#include <set>
+
 namespace Foam
 {
 
@@ -38,6 +40,9 @@ class caseRunner
     fileName store_;
     label jobs_;
     label nRun_ = 0;
+
+    //- The runs whose observables this process has read from their files
+    std::set<std::string> refreshed_;
     label nReused_ = 0;
     double runSeconds_ = 0;
 
@@ -67,6 +72,14 @@ class caseRunner
     void prepare(const job& j) const;
 
     //- Read the experiment's observables from a finished run
+    //- The entries an edit names in its clone: its path, or every path
+    //  its * components match there
+    std::vector<std::string> matchingEntries
+    (
+        const job& j,
+        const discrepancyStudy::edit& e
+    ) const;
+
     void readObservables(const job& j) const;
 
     //- Wait for a run that another process is making

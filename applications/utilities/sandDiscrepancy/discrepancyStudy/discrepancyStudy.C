@@ -159,11 +159,12 @@ Foam::discrepancyStudy::discrepancyStudy(const fileName& dir)
                 << exit(FatalIOError);
         }
         if (o.reduction != "final" && o.reduction != "mean"
-         && o.reduction != "max")
+         && o.reduction != "max" && o.reduction != "series")
         {
             FatalIOErrorInFunction(d)
                 << "value " << o.reduction << " of observable " << name
-                << " is not one of final, mean, max" << exit(FatalIOError);
+                << " is not one of final, mean, max, series"
+                << exit(FatalIOError);
         }
         for (const observable& other : observables_)
         {
@@ -186,7 +187,52 @@ Foam::discrepancyStudy::discrepancyStudy(const fileName& dir)
                 << "experiment " << o.experiment << " of observable " << name
                 << " is not in experiments" << exit(FatalIOError);
         }
-        observables_.push_back(o);
+        if (o.reduction != "series")
+        {
+            observables_.push_back(o);
+            continue;
+        }
+
+        // A time series: one observable a time of `times`, read at that
+        // time (e.g. a pressure transducer's trace, a pocket's fill from
+        // shot video)
+        const scalarList times(d.get<scalarList>("times"));
+        if (times.empty())
+        {
+            FatalIOErrorInFunction(d)
+                << "times of the series " << name << " is empty"
+                << exit(FatalIOError);
+        }
+        // window > 0: each point the mean over the window about its time
+        // (a transducer's filtered signal; the chaos of the granular flow
+        // makes the instantaneous value of one run a poor estimate)
+        const scalar window = d.lookupOrDefault<scalar>("window", 0);
+        if (window < 0)
+        {
+            FatalIOErrorInFunction(d)
+                << "window " << window << " of the series " << name
+                << " is negative" << exit(FatalIOError);
+        }
+        forAll(times, k)
+        {
+            if (k && !(times[k] > times[k - 1]))
+            {
+                FatalIOErrorInFunction(d)
+                    << "times of the series " << name << " do not increase: "
+                    << times[k] << " follows " << times[k - 1]
+                    << exit(FatalIOError);
+            }
+            observable p(o);
+            std::ostringstream os;
+            os << o.name << '@' << times[k];
+            p.name = os.str();
+            p.series = o.name;
+            p.time = times[k];
+            p.reduction = window > 0 ? "mean" : "at";
+            p.from = times[k] - 0.5*window;
+            p.to = times[k] + 0.5*window;
+            observables_.push_back(p);
+        }
     }
 
     // Present coefficients (may be none)
@@ -369,6 +415,29 @@ Foam::discrepancyStudy::findEffect(const word& name) const
     FatalErrorInFunction
         << "no effect " << name << " in " << dictFile_ << exit(FatalError);
     return effects_[0];
+}
+
+
+Foam::label Foam::discrepancyStudy::findSeriesPoint
+(
+    const word& experiment,
+    const word& series,
+    const scalar t
+) const
+{
+    for (size_t i = 0; i < observables_.size(); ++i)
+    {
+        const observable& o = observables_[i];
+        if
+        (
+            o.experiment == experiment && o.series == series
+         && std::abs(o.time - t) <= 1e-6*std::max(std::abs(t), scalar(1e-3))
+        )
+        {
+            return label(i);
+        }
+    }
+    return -1;
 }
 
 

@@ -66,9 +66,16 @@ public:
         word experiment;
         fileName file;          // relative to the clone
         label column;           // 0-based, whitespace-separated
-        word reduction;         // final | mean | max
+        word reduction;         // final | mean | max | at
         scalar from, to;        // time window of mean/max (column 0)
         scalar syntheticUncertainty;    // -synthesise only; <= 0: none
+
+        //- A point of a time series (value series): the series' name and
+        //  the time the point is read at (reduction at: interpolated
+        //  linearly in column 0; mean over from-to with the series'
+        //  window); name is then series@time
+        word series;
+        scalar time = 0;
     };
 
     //- A fitted parameter: a present coefficient or an effect's parameter
@@ -190,6 +197,15 @@ public:
     const experiment& findExperiment(const word& name) const;
     const effect& findEffect(const word& name) const;
     label findObservable(const word& experiment, const word& name) const;
+
+    //- The point of series `series` of `experiment` at time t (a relative
+    //  1e-6 apart at most), or -1
+    label findSeriesPoint
+    (
+        const word& experiment,
+        const word& series,
+        const scalar t
+    ) const;
 
     //- Whether the effect acts on the experiment (listed there, or one of
     //  its files exists in the experiment's case)

@@ -606,6 +606,18 @@ void Foam::discrepancyWorkflow::summary()
         << "Final model: " << study_.describe(current_.model) << ".\n\n"
         << "![residuals](residuals.png)\n\n";
     residualTable(md_, study_, meas_, names, rs);
+    const auto series = seriesPlots(outDir_, study_, meas_, names, rs);
+    if (series.size())
+    {
+        md_ << "\nThe measured time series against the simulated ones "
+            << "(error bars: the measurement's uncertainty with the runs' "
+            << "own scatter):\n\n";
+        for (const auto& png : series)
+        {
+            md_ << "![" << png << "](" << png << ")\n";
+        }
+        md_ << '\n';
+    }
     md_ << "Runs: " << runner_.nRun() << " made (" << num(runner_.runSeconds(), 3)
         << " s of run time), " << runner_.nReused() << " read from the store `"
         << store_ << "`.\n\nThe final model's case dictionaries: `cases/`.\n";

@@ -48,17 +48,22 @@ Foam::measurements Foam::measurements::read
             const auto b = field.find_last_not_of(" \t\r");
             f.push_back(a == std::string::npos ? "" : field.substr(a, b-a+1));
         }
-        if (f.size() != 4)
+        if (f.size() != 4 && f.size() != 5)
         {
             FatalErrorInFunction
                 << file.c_str() << " line " << lineNo << ": " << f.size()
                 << " fields, expected 4 "
-                << "(experiment,observable,value,uncertainty)"
-                << exit(FatalError);
+                << "(experiment,observable,value,uncertainty) or 5, a point "
+                << "of a time series (experiment,observable,time,value,"
+                << "uncertainty)" << exit(FatalError);
         }
+        // a point of a series carries its time before the value
+        const bool point = f.size() == 5;
+        const std::string& vField = f[point ? 3 : 2];
+        const std::string& uField = f[point ? 4 : 3];
         char* end = nullptr;
-        const double value = std::strtod(f[2].c_str(), &end);
-        const bool isNumber = end && *end == '\0' && !f[2].empty();
+        const double value = std::strtod(vField.c_str(), &end);
+        const bool isNumber = end && *end == '\0' && !vField.empty();
         if (!isNumber)
         {
             if (lineNo == 1 || m.observable.empty())
@@ -66,18 +71,44 @@ Foam::measurements Foam::measurements::read
                 continue;   // the header
             }
             FatalErrorInFunction
-                << file.c_str() << " line " << lineNo << ": value '" << f[2].c_str()
-                << "' is not a number" << exit(FatalError);
+                << file.c_str() << " line " << lineNo << ": value '"
+                << vField.c_str() << "' is not a number" << exit(FatalError);
         }
-        const double unc = std::strtod(f[3].c_str(), &end);
+        const double unc = std::strtod(uField.c_str(), &end);
         if (!(end && *end == '\0') || !(unc > 0) || !std::isfinite(value))
         {
             FatalErrorInFunction
-                << file.c_str() << " line " << lineNo << ": uncertainty '" << f[3].c_str()
-                << "' of " << f[0].c_str() << '/' << f[1].c_str()
-                << " must be a positive number" << exit(FatalError);
+                << file.c_str() << " line " << lineNo << ": uncertainty '"
+                << uField.c_str() << "' of " << f[0].c_str() << '/'
+                << f[1].c_str() << " must be a positive number"
+                << exit(FatalError);
         }
-        const label k = study.findObservable(f[0], f[1]);
+        label k = -1;
+        if (point)
+        {
+            const double t = std::strtod(f[2].c_str(), &end);
+            if (!(end && *end == '\0') || f[2].empty() || !std::isfinite(t))
+            {
+                FatalErrorInFunction
+                    << file.c_str() << " line " << lineNo << ": time '"
+                    << f[2].c_str() << "' of " << f[0].c_str() << '/'
+                    << f[1].c_str() << " is not a number" << exit(FatalError);
+            }
+            k = study.findSeriesPoint(f[0], f[1], t);
+            if (k < 0)
+            {
+                FatalErrorInFunction
+                    << file.c_str() << " line " << lineNo << ": the study "
+                    << study.dictFile().c_str() << " has no time " << t
+                    << " in a series " << f[1].c_str() << " of experiment "
+                    << f[0].c_str() << " (its observables' `times`)"
+                    << exit(FatalError);
+            }
+        }
+        else
+        {
+            k = study.findObservable(f[0], f[1]);
+        }
         if (k < 0)
         {
             FatalErrorInFunction

@@ -10,7 +10,10 @@ Description
     experiment,observable,value,uncertainty (SI units; lines starting with
     # and a header line are skipped). Each row must name an observable of
     the study, once, with a positive uncertainty; anything else stops with
-    an error naming the file and the line.
+    an error naming the file and the line. A point of a time series (an
+    observable of the study with value series) is a row of five fields,
+    experiment,observable,time,value,uncertainty, one row a time; the
+    time must be one of the series' times.
 
 SourceFiles
     measurements.C

@@ -6,6 +6,9 @@
 
 #include "residualReport.H"
 
+#include <algorithm>
+#include <map>
+
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -106,6 +109,88 @@ void Foam::residualPlot
     {
         WarningInFunction << "gnuplot failed on " << script << endl;
     }
+}
+
+
+std::vector<std::string> Foam::seriesPlots
+(
+    const fileName& folder,
+    const discrepancyStudy& study,
+    const measurements& meas,
+    const std::vector<std::string>& names,
+    const std::vector<discrepancyFit::Vector>& r
+)
+{
+    // The measured points of each series, in the order of their times
+    std::map<std::string, std::vector<size_t>> groups;
+    for (size_t i = 0; i < meas.observable.size(); ++i)
+    {
+        const auto& o = study.observables()[meas.observable[i]];
+        if (!o.series.empty())
+        {
+            groups[o.experiment + '-' + o.series].push_back(i);
+        }
+    }
+    std::vector<std::string> pngs;
+    for (auto& g : groups)
+    {
+        std::sort
+        (
+            g.second.begin(), g.second.end(),
+            [&](size_t a, size_t b)
+            {
+                return study.observables()[meas.observable[a]].time
+                     < study.observables()[meas.observable[b]].time;
+            }
+        );
+        const std::string base = "series-" + g.first;
+        const fileName dat = folder/(base + ".dat");
+        {
+            std::ofstream os(dat);
+            os.precision(8);
+            os << "# t measured uncertainty";
+            for (const auto& n : names) os << " \"" << n << '"';
+            os << '\n';
+            for (const size_t i : g.second)
+            {
+                os << study.observables()[meas.observable[i]].time << ' '
+                   << meas.value(i) << ' ' << meas.uncertainty(i);
+                for (const auto& v : r)
+                {
+                    os << ' ' << meas.value(i) + v(i)*meas.uncertainty(i);
+                }
+                os << '\n';
+            }
+        }
+        const auto& o = study.observables()[meas.observable[g.second[0]]];
+        std::ostringstream gp;
+        gp << "set terminal pngcairo noenhanced size 640,420\n"
+           << "set output '" << folder/(base + ".png") << "'\n"
+           << "set title '" << o.experiment << ": " << o.series
+           << ", measured and simulated'\n"
+           << "set xlabel 't [s]'\nset ylabel '" << o.series
+           << " (SI units)'\nset grid\nset key outside top center "
+           << "horizontal\nplot '" << dat << "' using 1:2:3 with "
+           << "yerrorbars pt 7 title 'measured'";
+        for (size_t k = 0; k < names.size(); ++k)
+        {
+            gp << ", '' using 1:" << k + 4 << " with linespoints title '"
+               << names[k] << "'";
+        }
+        gp << '\n';
+        const fileName script = folder/(base + ".gp");
+        std::ofstream(script) << gp.str();
+        if
+        (
+            std::system(("gnuplot '" + script + "' 2> /dev/null").c_str())
+         != 0
+        )
+        {
+            WarningInFunction << "gnuplot failed on " << script << endl;
+        }
+        pngs.push_back(base + ".png");
+    }
+    return pngs;
 }
 
 

@@ -50,6 +50,18 @@ void residualPlot
     const std::string& title
 );
 
+//- For each measured time series (observables of value series), a PNG of
+//  the measured points (with their uncertainty) against the simulated
+//  series of the models named, in folder; returns the PNGs' names
+std::vector<std::string> seriesPlots
+(
+    const fileName& folder,
+    const discrepancyStudy& study,
+    const measurements& meas,
+    const std::vector<std::string>& names,
+    const std::vector<discrepancyFit::Vector>& r
+);
+
 } // End namespace Foam
 
 #endif
