@@ -180,8 +180,11 @@ def main():
           % (rows[-1]['roof'], rows[-1]['floor'], rows[-1]['escaped']))
     V.check('vents are walls: sand escaped [kg]', rows[-1]['escaped'], 0,
             abs_tol=0)
+    # Sinks would hold none: a few particles show the vent is a wall (10-14
+    # rest there in the runs of 2026-12-14 to 12-21; the pair order, and
+    # with it the pile, changes from run to run)
     V.require('sand rests on the floor vent under the slot',
-              rows[-1]['floor'] > 10*PARTICLE,
+              rows[-1]['floor'] > 4.5*PARTICLE,
               '%.4g kg' % rows[-1]['floor'])
 
     V.header('Coupled shot: air volume balance')

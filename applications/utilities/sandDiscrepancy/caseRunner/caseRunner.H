@@ -40,11 +40,11 @@ class caseRunner
     fileName store_;
     label jobs_;
     label nRun_ = 0;
+    label nReused_ = 0;
+    double runSeconds_ = 0;
 
     //- The runs whose observables this process has read from their files
     std::set<std::string> refreshed_;
-    label nReused_ = 0;
-    double runSeconds_ = 0;
 
     struct job
     {
@@ -71,7 +71,6 @@ class caseRunner
     //- Clone the case into dir and apply the edits
     void prepare(const job& j) const;
 
-    //- Read the experiment's observables from a finished run
     //- The entries an edit names in its clone: its path, or every path
     //  its * components match there
     std::vector<std::string> matchingEntries
@@ -80,6 +79,7 @@ class caseRunner
         const discrepancyStudy::edit& e
     ) const;
 
+    //- Read the experiment's observables from a finished run
     void readObservables(const job& j) const;
 
     //- Wait for a run that another process is making

@@ -249,6 +249,7 @@ void Foam::discrepancyWorkflow::outsideLibrary
             nearest = &c;
         }
     }
+    // the observables beyond 2 uncertainties, the worst first
     std::vector<std::pair<double, label>> gap;
     for (label i = 0; i < N_; ++i)
     {
@@ -281,9 +282,8 @@ void Foam::discrepancyWorkflow::outsideLibrary
     md_ << ". Look for what neither the model nor its library holds: the "
         << "experiment as it was run against its case here (its geometry, "
         << "its procedure, its sand), or an effect to add to the library. "
-        << "The re-calibrated "
-        << "coefficients were fitted to data that carry this gap: use them "
-        << "with care.\n\n";
+        << "The re-calibrated coefficients were fitted to data that carry "
+        << "this gap: use them with care.\n\n";
 }
 
 
