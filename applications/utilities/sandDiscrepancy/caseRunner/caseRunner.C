@@ -497,6 +497,7 @@ std::vector<std::vector<Foam::scalar>> Foam::caseRunner::evaluate
                 << exit(FatalError);
         }
         readObservables(j);
+        refreshed_.insert(j.dir);
         ++nRun_;
         runSeconds_ += seconds;
         std::cout << "  run " << done << '/' << todo.size() << ": " << j.what
@@ -508,10 +509,8 @@ std::vector<std::vector<Foam::scalar>> Foam::caseRunner::evaluate
     // The observables, in the study's order. A stored run is read again
     // from its files once: the store's key is the run's edits, not how this
     // study reads its observables (a series' window, a column)
-    std::map<std::string, const job*> jobOf;
     for (const job& j : jobs)
     {
-        jobOf[j.dir] = &j;
         if (refreshed_.insert(j.dir).second && !isFile(j.dir/"failed"))
         {
             readObservables(j);
@@ -523,23 +522,10 @@ std::vector<std::vector<Foam::scalar>> Foam::caseRunner::evaluate
         std::map<word, std::map<word, double>> values;
         for (const auto& d : dirs[s])
         {
-            for (int pass = 0; pass < 2; ++pass)
-            {
-                values[d.first].clear();
-                std::ifstream is(d.second/"observables");
-                std::string name;
-                double v;
-                while (is >> name >> v) values[d.first][name] = v;
-                bool complete = true;
-                for (const auto& o : study_.observables())
-                {
-                    complete = complete
-                     && (o.experiment != d.first
-                      || values[d.first].count(o.name));
-                }
-                if (complete || pass) break;
-                readObservables(*jobOf.at(d.second));
-            }
+            std::ifstream is(d.second/"observables");
+            std::string name;
+            double v;
+            while (is >> name >> v) values[d.first][name] = v;
         }
         for (const auto& o : study_.observables())
         {

@@ -14,6 +14,23 @@
 #include <fstream>
 #include <sstream>
 
+namespace
+{
+
+// Write a gnuplot script and run it; a failure only warns (the report's
+// tables do not need the picture)
+void gnuplot(const Foam::fileName& script, const std::string& text)
+{
+    std::ofstream(script) << text;
+    if (std::system(("gnuplot '" + script + "' 2> /dev/null").c_str()) != 0)
+    {
+        WarningInFunction << "gnuplot failed on " << script << Foam::endl;
+    }
+}
+
+} // End anonymous namespace
+
+
 // * * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * //
 
 std::string Foam::num(const double v, const int p)
@@ -103,12 +120,7 @@ void Foam::residualPlot
            << (k == 0 ? ":xtic(1)" : "") << " title '" << names[k] << "'";
     }
     gp << '\n';
-    const fileName script = png.lessExt() + ".gp";
-    std::ofstream(script) << gp.str();
-    if (std::system(("gnuplot '" + script + "' 2> /dev/null").c_str()) != 0)
-    {
-        WarningInFunction << "gnuplot failed on " << script << endl;
-    }
+    gnuplot(png.lessExt() + ".gp", gp.str());
 }
 
 
@@ -178,16 +190,7 @@ std::vector<std::string> Foam::seriesPlots
                << names[k] << "'";
         }
         gp << '\n';
-        const fileName script = folder/(base + ".gp");
-        std::ofstream(script) << gp.str();
-        if
-        (
-            std::system(("gnuplot '" + script + "' 2> /dev/null").c_str())
-         != 0
-        )
-        {
-            WarningInFunction << "gnuplot failed on " << script << endl;
-        }
+        gnuplot(folder/(base + ".gp"), gp.str());
         pngs.push_back(base + ".png");
     }
     return pngs;
