@@ -61,7 +61,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 BUILD = os.path.join(ROOT, 'validation', 'build', 'discrepancy')
 CASES = ('run/calibration/sandPile', 'run/calibration/slump',
-         'run/disamatic')
+         'run/calibration/ringShear', 'run/disamatic')
 
 
 def store_dir():
@@ -260,11 +260,16 @@ def identifiability_test():
     """Pile height and slump spread only, mu_s,p-p and mu_r,p-p both free
     (study identifiability; the data's friction 0.8 against the model's
     0.6): the report gives the parameters' correlations, flags a pair
-    correlated beyond 0.9, and names the unmeasured observable of the study
-    that would shrink the worst-determined parameter's uncertainty most.
-    Checked by measuring it: a second workflow run with that observable
-    added must shrink that uncertainty by at least half the predicted
-    share."""
+    correlated beyond 0.9, and names the unmeasured observable that would
+    shrink the worst-determined parameter's uncertainty most, the ring
+    shear's and a slower lift's among them (experiments with nothing
+    measured: the fit does not run them, the identifiability step does).
+    The pair must be flagged: at the test size, with no rolling resistance
+    on the steel, the pile spreads to a layer about 5 mm high and neither
+    parameter moves the two observables beyond the runs' scatter over a
+    finite-difference step. Checked by measuring the one named: a
+    second workflow run with that observable added must shrink that
+    uncertainty by at least half the predicted share."""
     name = 'identifiability'
     t0 = time.time()
     work, studyDir, data = synthesise(name, name, ['-set', 'muSpp=0.8'], 7)
@@ -302,6 +307,33 @@ def identifiability_test():
                                           nxt_e, nxt_o, 100*shrink))
     if (abs(rho) >= 0.9) != bool(pairs):
         failures.append('correlation %.3f but inseparable %s' % (rho, pairs))
+    if ('muSpp', 'muRpp') not in pairs:
+        failures.append('the pile and the slump do not separate mu_s,p-p '
+                        'from mu_r,p-p here, yet the pair is not flagged')
+    # the ring shear, not run by the fit, is ranked from runs made for it
+    ring = [o for o in ('tau250', 'tau500', 'tau1000')
+            if value(first, 'identifiability/shrinks/ringShear_' + o)]
+    slow = [o for o in ('slowSpread', 'slowSlump')
+            if value(first, 'identifiability/shrinks/slumpSlowLift_' + o)]
+    nxt_x = value(first, 'identifiability/nextExperiment/experiment')
+
+    def ranked(experiment, names):
+        return ' '.join('%s %.0f %%' % (o, 100*float(value(
+            first, 'identifiability/shrinks/%s_%s' % (experiment, o))))
+            for o in names) or 'no'
+    print('  not measured, ranked: ring shear %s; slow slump %s; best '
+          'experiment %s (%s)' % (ranked('ringShear', ring),
+                                  ranked('slumpSlowLift', slow), nxt_x,
+                                  value(first, 'identifiability/'
+                                        'nextExperiment/shrink')))
+    if len(ring) != 3 or len(slow) != 2:
+        failures.append('the experiments not measured are not ranked '
+                        '(ring shear %s, slow slump %s)' % (ring, slow))
+    fitLog = open(os.path.join(work, 'log.heightAndSpread')).read() \
+        .split('5. identifiability')[0]
+    if 'ringShear (' in fitLog or 'slumpSlowLift (' in fitLog:
+        failures.append('the fit ran an experiment of which nothing is '
+                        'measured')
     if not nxt_o:
         failures.append('no next measurement named')
     else:

@@ -215,6 +215,16 @@ TEST(identifiability, correlationOfAnIllSeparatedPair)
     // and a measurement of the sum alone hardly helps
     g << 1, 1;
     EXPECT_GT(df::varianceWith(J, g, 0), 0.95*before);
+
+    // an experiment measuring both: rows (1 -1) and (1 1) add [[2, 0],
+    // [0, 2]], so N = [[4+e, 2-e], [2-e, 4+e]]
+    df::Matrix G(2, 2);
+    G << 1, -1, 1, 1;
+    EXPECT_NEAR
+    (
+        df::varianceWithAll(J, G, 0),
+        (4 + e)/((4 + e)*(4 + e) - (2 - e)*(2 - e)), 1e-12
+    );
 }
 
 // A linear model sampled at scattered points: the slopes come back exactly

@@ -28,7 +28,15 @@ Description
        drop is significant.
     4. The named effect is added and fitted with the coefficients, rerun,
        gap before and after. Repeated up to maxEffects.
-    5. report.md (tables, PNG plots), result (a dictionary: named effects,
+    5. What the measurements can tell apart: the fitted parameters'
+       correlations, the pairs they cannot separate, the parameters they
+       hardly see, and the unmeasured observable or experiment that would
+       shrink the worst-determined parameter's uncertainty most. An
+       experiment of the study with nothing measured is not run by the
+       fit: it is run here, at the final model and one step along each
+       parameter, to be ranked (e.g. the ring shear beside a pile and a
+       slump).
+       report.md (tables, PNG plots), result (a dictionary: named effects,
        fitted values with uncertainties, chi-square before and after) and
        the final model's case dictionaries (cases/<experiment>/...).
 

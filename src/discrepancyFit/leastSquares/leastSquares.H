@@ -372,6 +372,16 @@ inline double varianceWith(const Matrix& J, const Vector& g, const int j)
 }
 
 
+//- The same once several observables are measured together (an
+//  experiment): G holds their normalised sensitivities as rows,
+//  ((J^T J + G^T G)^-1)_jj
+inline double varianceWithAll(const Matrix& J, const Matrix& G, const int j)
+{
+    const Matrix N = J.transpose()*J + G.transpose()*G;
+    return N.completeOrthogonalDecomposition().pseudoInverse()(j, j);
+}
+
+
 // * * * * * * * * * * * * *  Candidate effects  * * * * * * * * * * * * * * //
 
 //- What a candidate effect's signature s (the change of the normalised

@@ -397,9 +397,15 @@ bool Foam::caseRunner::waitForOther(const job& j) const
 std::vector<std::vector<Foam::scalar>> Foam::caseRunner::evaluate
 (
     const std::vector<discrepancyStudy::state>& states,
-    const std::string& why
+    const std::string& why,
+    const std::set<word>* only
 )
 {
+    const auto runs = [&](const word& name)
+    {
+        return only ? only->count(name) > 0 : !deferred_.count(name);
+    };
+
     // The runs the states need, once each
     std::vector<job> jobs;
     std::set<std::string> seen;
@@ -408,6 +414,7 @@ std::vector<std::vector<Foam::scalar>> Foam::caseRunner::evaluate
     {
         for (const auto& x : study_.experiments())
         {
+            if (!runs(x.name)) continue;
             job j;
             j.x = &x;
             j.edits = study_.edits(states[s], x);
@@ -529,6 +536,11 @@ std::vector<std::vector<Foam::scalar>> Foam::caseRunner::evaluate
         }
         for (const auto& o : study_.observables())
         {
+            if (!runs(o.experiment))
+            {
+                result[s].push_back(std::nan(""));
+                continue;
+            }
             auto x = values[o.experiment].find(o.name);
             if (x == values[o.experiment].end())
             {

@@ -19,6 +19,10 @@ Description
     made by another process is waited for (its folder is created
     atomically).
 
+    Deferred experiments (defer: those none of whose observables is
+    measured) are not run by evaluate; their observables are NaN. The
+    identifiability step runs them on their own (evaluate with `only`).
+
 SourceFiles
     caseRunner.C
 
@@ -39,6 +43,10 @@ class caseRunner
     const discrepancyStudy& study_;
     fileName store_;
     label jobs_;
+
+    //- Experiments evaluate leaves out unless asked for (defer)
+    std::set<word> deferred_;
+
     label nRun_ = 0;
     label nReused_ = 0;
     double runSeconds_ = 0;
@@ -95,12 +103,21 @@ public:
         label jobs
     );
 
+    //- Leave these experiments out of evaluate unless asked for
+    void defer(const std::set<word>& experiments)
+    { deferred_ = experiments; }
+
+    const std::set<word>& deferred() const { return deferred_; }
+
     //- The study's observables (all, in its order) for each state; runs
     //  what the store does not have. 'why' names the batch in the log.
+    //  The experiments run: those in `only`, or (null) all not deferred;
+    //  the observables of the others are NaN.
     std::vector<std::vector<scalar>> evaluate
     (
         const std::vector<discrepancyStudy::state>& states,
-        const std::string& why
+        const std::string& why,
+        const std::set<word>* only = nullptr
     );
 
     //- The run folder of an experiment for a state

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <set>
 
 namespace df = discrepancyFit;
 
@@ -47,6 +48,28 @@ Foam::discrepancyWorkflow::discrepancyWorkflow
         << measured_.file << "` (" << N_ << " observables). Significance "
         << alpha_ << ", an effect is named when it explains at least "
         << 100*study_.minExplained() << " % of the discrepancy.\n\n";
+
+    // An experiment with nothing measured adds nothing to chi-square: the
+    // fit does not run it; it is a candidate next experiment (step 5)
+    std::set<word> deferred;
+    for (const auto& x : study_.experiments())
+    {
+        bool measured = false;
+        for (const label k : measured_.observable)
+        {
+            if (study_.observables()[k].experiment == x.name) measured = true;
+        }
+        if (!measured) deferred.insert(x.name);
+    }
+    runner_.defer(deferred);
+    if (deferred.size())
+    {
+        md_ << "Nothing is measured of";
+        for (const auto& x : deferred) md_ << ' ' << x;
+        md_ << ": the fit does not run " << (deferred.size() > 1 ? "them" :
+            "it") << "; step 5 runs it near the final model to rank it as "
+            << "the next measurement.\n\n";
+    }
 }
 
 
@@ -677,6 +700,20 @@ void Foam::discrepancyWorkflow::identifiability()
             << "the fitted parameters.\n";
     }
 
+    // Parameters the measurements hardly see: uncertainty beyond half the
+    // range (before the reduced chi-square), whatever the correlations
+    undetermined_.clear();
+    for (label j = 0; j < m; ++j)
+    {
+        if (std::sqrt(std::max(C(j, j), 0.0)) > 0.5)
+        {
+            undetermined_.push_back(j);
+            md_ << "- **" << pars[j].label_ << " is hardly seen by these "
+                << "measurements**: its uncertainty is "
+                << num(100*std::sqrt(C(j, j)), 2) << " % of its range.\n";
+        }
+    }
+
     // The worst-determined parameter: the largest uncertainty over its range
     worst_ = 0;
     for (label j = 1; j < m; ++j)
@@ -688,26 +725,33 @@ void Foam::discrepancyWorkflow::identifiability()
         << num(100*std::sqrt(std::max(C(worst_, worst_), 0.0)), 2)
         << " % of its range before the reduced chi-square).\n\n";
 
-    // The study's observables not measured, with an assumed uncertainty
+    // The study's observables not measured, with an assumed uncertainty,
+    // and their sensitivities dy/dx (scaled parameters): of the
+    // experiments the fit ran, from its runs; of the experiments nothing
+    // is measured of (deferred), from runs made here
     const auto& obs = study_.observables();
-    std::vector<label> cands;
+    const std::set<word>& deferred = runner_.deferred();
+    std::vector<label> fromFit, fromHere;
     for (label k = 0; k < label(obs.size()); ++k)
     {
         const bool measured =
             std::find(meas_.observable.begin(), meas_.observable.end(), k)
          != meas_.observable.end();
-        if (!measured && obs[k].syntheticUncertainty > 0) cands.push_back(k);
+        if (measured || !(obs[k].syntheticUncertainty > 0)) continue;
+        (deferred.count(obs[k].experiment) ? fromHere : fromFit).push_back(k);
     }
+    std::vector<std::pair<label, df::Vector>> sens;     // observable, dy/dx
 
-    // Their sensitivities: a local linear model over the runs made with
-    // the final model's effects, within two finite-difference steps of it
+    // From the fit: a local linear model over the runs made with the
+    // final model's effects, within two finite-difference steps of it
     std::vector<df::Vector> xs;
     std::vector<std::vector<scalar>> ys;
     const df::Vector x0 = current_.x;
-    const double reach = 2*study_.finiteDifferenceStep() + 1e-9;
-    for (const auto& h : res_->history())
+    const double h = study_.finiteDifferenceStep();
+    const double reach = 2*h + 1e-9;
+    for (const auto& hs : res_->history())
     {
-        const auto& s = h.first;
+        const auto& s = hs.first;
         if (s.realisation != 0 || s.effectsOn.size()
             != current_.model.effectsOn.size()) continue;
         bool same = true;
@@ -722,70 +766,158 @@ void Foam::discrepancyWorkflow::identifiability()
         for (const auto& y : xs) if ((y - x).norm() < 1e-9) seen = true;
         if (seen) continue;
         xs.push_back(x);
-        ys.push_back(h.second);
+        ys.push_back(hs.second);
     }
-    next_.clear();
-    if (cands.empty())
-    {
-        md_ << "Every observable of the study is measured: to separate the "
-            << "parameters further, add an experiment to the study's "
-            << "experiments (unmeasured observables with their "
-            << "syntheticUncertainty are ranked here).\n\n";
-    }
-    else if (label(xs.size()) <= m)
+    if (fromFit.size() && label(xs.size()) <= m)
     {
         md_ << "Only " << xs.size() << " runs near the final model: too few "
-            << "to estimate the unmeasured observables' sensitivities ("
-            << m + 1 << " needed).\n\n";
+            << "to estimate the sensitivities of the unmeasured observables "
+            << "of the experiments fitted (" << m + 1 << " needed).\n\n";
     }
-    else
+    else if (fromFit.size())
     {
-        df::Matrix X(xs.size(), m), Y(xs.size(), cands.size());
+        df::Matrix X(xs.size(), m), Y(xs.size(), fromFit.size());
         for (size_t i = 0; i < xs.size(); ++i)
         {
             X.row(i) = xs[i].transpose();
-            for (size_t c = 0; c < cands.size(); ++c) Y(i, c) = ys[i][cands[c]];
+            for (size_t c = 0; c < fromFit.size(); ++c)
+            {
+                Y(i, c) = ys[i][fromFit[c]];
+            }
         }
         const df::Matrix G = df::localSensitivities(X, Y);
-        const double before = C(worst_, worst_);
-        for (size_t c = 0; c < cands.size(); ++c)
+        for (size_t c = 0; c < fromFit.size(); ++c)
         {
-            const auto& o = obs[cands[c]];
-            const df::Vector g = G.row(c).transpose()/o.syntheticUncertainty;
-            const double after = df::varianceWith(current_.J, g, worst_);
-            nextMeasurement n;
-            n.experiment = o.experiment;
-            n.observable = o.name;
-            n.uncertainty = o.syntheticUncertainty;
-            n.shrink = before > 0 ? 1 - std::sqrt(std::max(after, 0.0)/before) : 0;
-            next_.push_back(n);
+            sens.emplace_back(fromFit[c], G.row(c).transpose());
         }
-        std::stable_sort(next_.begin(), next_.end(),
-            [](const nextMeasurement& a, const nextMeasurement& b)
-            { return a.shrink > b.shrink; });
-        md_ << "The study's unmeasured observables, their sensitivities from "
-            << xs.size() << " runs already made near the final model (a "
-            << "local linear model), each measured to its assumed "
-            << "uncertainty (the study's syntheticUncertainty):\n\n"
-            << "| experiment | observable | assumed uncertainty | shrinks "
-            << pars[worst_].label_ << "'s uncertainty by |\n|---|---|---|---|\n";
+    }
+
+    // From runs made here: each experiment nothing is measured of, at the
+    // final model and one finite-difference step along each parameter
+    if (fromHere.size())
+    {
+        std::vector<discrepancyStudy::state> states{current_.model};
+        std::vector<double> steps;
+        for (label j = 0; j < m; ++j)
+        {
+            df::Vector xj = x0;
+            steps.push_back(x0(j) + h <= 1 ? h : -h);
+            xj(j) += steps.back();
+            states.push_back(withScaled(pars, current_.model, xj));
+        }
+        const auto y = runner_.evaluate
+        (
+            states, "5. identifiability: the experiments not measured",
+            &deferred
+        );
+        for (const label k : fromHere)
+        {
+            df::Vector g(m);
+            for (label j = 0; j < m; ++j)
+            {
+                g(j) = (y[j + 1][k] - y[0][k])/steps[j];
+            }
+            sens.emplace_back(k, g);
+        }
+        md_ << "The experiments nothing is measured of (";
+        for (auto it = deferred.begin(); it != deferred.end(); ++it)
+        {
+            md_ << (it == deferred.begin() ? "" : ", ") << *it;
+        }
+        md_ << ") were run at the final model and one step of " << h
+            << " of each range along each parameter (" << states.size()
+            << " runs each) for their sensitivities.\n\n";
+    }
+
+    // Each candidate measured to its assumed uncertainty: the worst
+    // parameter's uncertainty then, alone and with the whole experiment
+    next_.clear();
+    nextExperiments_.clear();
+    const double before = C(worst_, worst_);
+    const auto shrinkOf = [&](const double after)
+    {
+        return before > 0 ? 1 - std::sqrt(std::max(after, 0.0)/before) : 0;
+    };
+    std::map<word, std::vector<df::Vector>> byExperiment;
+    for (const auto& sg : sens)
+    {
+        const auto& o = obs[sg.first];
+        const df::Vector g = sg.second/o.syntheticUncertainty;
+        nextMeasurement n;
+        n.experiment = o.experiment;
+        n.observable = o.name;
+        n.uncertainty = o.syntheticUncertainty;
+        n.shrink = shrinkOf(df::varianceWith(current_.J, g, worst_));
+        next_.push_back(n);
+        byExperiment[o.experiment].push_back(g);
+    }
+    for (const auto& e : byExperiment)
+    {
+        df::Matrix G(e.second.size(), m);
+        for (size_t i = 0; i < e.second.size(); ++i)
+        {
+            G.row(i) = e.second[i].transpose();
+        }
+        nextMeasurement n;
+        n.experiment = e.first;
+        n.count = label(e.second.size());
+        n.shrink = shrinkOf(df::varianceWithAll(current_.J, G, worst_));
+        nextExperiments_.push_back(n);
+    }
+    const auto larger = [](const nextMeasurement& a, const nextMeasurement& b)
+    { return a.shrink > b.shrink; };
+    std::stable_sort(next_.begin(), next_.end(), larger);
+    std::stable_sort(nextExperiments_.begin(), nextExperiments_.end(), larger);
+
+    if (next_.empty())
+    {
+        md_ << "No observable of the study is left unmeasured (with a "
+            << "syntheticUncertainty): to rank another measurement, add "
+            << "its experiment to the study's experiments; one with "
+            << "nothing measured is run only here.\n\n";
+    }
+    else
+    {
+        md_ << "The study's unmeasured observables, each measured to its "
+            << "assumed uncertainty (the study's syntheticUncertainty):\n\n"
+            << "| experiment | observable | sensitivities from | assumed "
+            << "uncertainty | shrinks " << pars[worst_].label_
+            << "'s uncertainty by |\n|---|---|---|---|---|\n";
         for (const auto& n : next_)
         {
             md_ << "| " << n.experiment << " | " << n.observable << " | "
-                << num(n.uncertainty, 2) << " | " << num(100*n.shrink, 2)
-                << " % |\n";
+                << (deferred.count(n.experiment) ? "runs made here"
+                    : "the fit's runs (" + std::to_string(xs.size()) + ")")
+                << " | " << num(n.uncertainty, 2) << " | "
+                << num(100*n.shrink, 2) << " % |\n";
+        }
+        md_ << "\nWhole experiments, all their unmeasured observables "
+            << "measured:\n\n| experiment | observables | shrinks "
+            << pars[worst_].label_ << "'s uncertainty by |\n|---|---|---|\n";
+        for (const auto& n : nextExperiments_)
+        {
+            md_ << "| " << n.experiment << " | " << n.count << " | "
+                << num(100*n.shrink, 2) << " % |\n";
         }
         md_ << "\n**Measure next: " << next_[0].experiment << ' '
             << next_[0].observable << "** (to " << num(next_[0].uncertainty, 2)
             << "): it would shrink the uncertainty of " << pars[worst_].label_
-            << " by " << num(100*next_[0].shrink, 2) << " %.\n\n";
+            << " by " << num(100*next_[0].shrink, 2) << " %";
+        if (nextExperiments_[0].shrink > next_[0].shrink + 0.01)
+        {
+            md_ << "; the whole " << nextExperiments_[0].experiment
+                << " experiment by " << num(100*nextExperiments_[0].shrink, 2)
+                << " %";
+        }
+        md_ << ".\n\n";
         Info<< "  next measurement: " << next_[0].experiment << ' '
             << next_[0].observable << " (shrinks " << pars[worst_].label_
-            << " by " << 100*next_[0].shrink << " %)" << endl;
+            << " by " << 100*next_[0].shrink << " %); best experiment "
+            << nextExperiments_[0].experiment << " ("
+            << 100*nextExperiments_[0].shrink << " %)" << endl;
+        md_ << "The shrinkages are linear estimates from single runs of a "
+            << "chaotic flow: their order is the guide, not their size.\n\n";
     }
-    md_ << "Experiments outside the study (e.g. the ring shear when the "
-        << "study has only the pile and the slump) are not ranked: add one "
-        << "to the study, unmeasured, to rank it.\n\n";
     writeReport();
 }
 
@@ -887,6 +1019,9 @@ void Foam::discrepancyWorkflow::writeResult() const
                 });
             }
             os.writeEntry("inseparable", pairs);
+            wordList hardlySeen(undetermined_.size());
+            forAll(hardlySeen, k) hardlySeen[k] = names[undetermined_[k]];
+            os.writeEntry("undetermined", hardlySeen);
             if (worst_ >= 0) os.writeEntry("worstDetermined", names[worst_]);
             if (next_.size())
             {
@@ -895,6 +1030,17 @@ void Foam::discrepancyWorkflow::writeResult() const
                 os.writeEntry("observable", next_[0].observable);
                 os.writeEntry("uncertainty", next_[0].uncertainty);
                 os.writeEntry("shrink", next_[0].shrink);
+                os.endBlock();
+                os.beginBlock("nextExperiment");
+                os.writeEntry("experiment", nextExperiments_[0].experiment);
+                os.writeEntry("shrink", nextExperiments_[0].shrink);
+                os.endBlock();
+                os.beginBlock("shrinks");
+                for (const auto& n : next_)
+                {
+                    os.writeEntry(word(n.experiment + '_' + n.observable),
+                                  n.shrink);
+                }
                 os.endBlock();
             }
         }
@@ -910,6 +1056,7 @@ void Foam::discrepancyWorkflow::writeCases() const
     for (const auto& x : study_.experiments())
     {
         const fileName dir = runner_.runDir(current_.model, x);
+        if (!isDir(dir)) continue;      // an experiment not run
         for (const auto& e : study_.edits(current_.model, x))
         {
             const fileName dst = outDir_/"cases"/x.name/e.file;

@@ -19,10 +19,13 @@ Description
     4. addEffect: the named effect added and fitted with the coefficients,
        the gap before and after; then 3. again, up to maxEffects;
     5. summary; identifiability: the fitted parameters' correlations, the
-       pairs the data cannot separate, the unmeasured observable that
-       would shrink the worst-determined parameter's uncertainty most;
-       the result dictionary (writeResult) and the final model's case
-       dictionaries (writeCases).
+       pairs the data cannot separate, the parameters they hardly see, the
+       unmeasured observable (and the experiment) that would shrink the
+       worst-determined parameter's uncertainty most, the experiments with
+       nothing measured (deferred by the constructor, not run by the fit)
+       run here near the final model for their sensitivities; the result
+       dictionary (writeResult) and the final model's case dictionaries
+       (writeCases).
 
 SourceFiles
     discrepancyWorkflow.C
@@ -102,11 +105,14 @@ class discrepancyWorkflow
             word experiment, observable;
             scalar uncertainty = 0;     // assumed: the study's syntheticUncertainty
             scalar shrink = 0;          // of the worst parameter's uncertainty
+            label count = 1;            // observables measured together
         };
         discrepancyFit::Matrix correlations_;
         std::vector<std::pair<label, label>> inseparable_;
         label worst_ = -1;
         std::vector<nextMeasurement> next_;
+        std::vector<nextMeasurement> nextExperiments_;  // all its observables
+        std::vector<label> undetermined_;   // uncertainty > half the range
 
 
     // A round of candidate effects
