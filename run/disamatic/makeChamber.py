@@ -23,6 +23,9 @@ import os
 import subprocess
 import sys
 
+# The longest step the slot's gate allows for 4 mm clusters [s]
+SLOT_STEP = 9e-5
+
 @functools.lru_cache(maxsize=None)
 def foam_value(path, entry):
     """The value of an entry of an OpenFOAM dictionary, read by
@@ -200,10 +203,15 @@ def main():
     if airSpeed < speed:
         sys.exit("makeChamber: shotAirSpeed must be at least shotSpeed "
                  "(system/chamberParameters): the air carries the sand")
-    # Courant number 0.45 at the slot air speed, a whole number of steps
-    # between writes
+    # Courant number 0.45 at the slot air speed, and at most 90 us per 4 mm
+    # of cluster diameter (the slot's gate holds a layer back while a
+    # cluster lies within 1.5 d plus the step's advance of the slot plane:
+    # on longer steps it held back layers in free flight; the default
+    # chamber injected 377, 397 and 404 g at 180, 90 and 45 us, doc/shot.md);
+    # a whole number of steps between writes
     writeInterval = 0.025
-    deltaT = writeInterval/math.ceil(writeInterval/(0.45*c*mm/airSpeed))
+    step = min(0.45*c*mm/airSpeed, SLOT_STEP*d/0.004)
+    deltaT = writeInterval/math.ceil(writeInterval/step)
     v = lambda *p: '(' + ' '.join('%.9g' % (q*mm) for q in p) + ')'
     background = [v(lo, lo, lo), v(lo + nx*c, lo, lo),
                   v(lo + nx*c, lo + ny*c, lo), v(lo, lo + ny*c, lo),
@@ -243,7 +251,8 @@ def main():
         f'{n1} x {n2} clusters a layer over the slot, layers one spacing apart',
         f'slotSandFraction {sandFraction:.6g};',
         f'slotAirFraction {1 - sandFraction:.6g};',
-        '// Air step: Courant number 0.45 at the slot air speed',
+        '// Air step: Courant number 0.45 at the slot air speed, at most '
+        '90 us per 4 mm of cluster diameter (the slot\'s gate)',
         f'deltaT {deltaT:.9g};',
         f'writeInterval {writeInterval:g};',
         f'cellSize {c*mm:.9g};',

@@ -468,7 +468,10 @@ def main():
     airSpeed = shot.number('shotAirSpeed', default=20)
     duration = shot.number('shotDuration')
     writeInterval = shot.number('writeInterval', default=0.025)
-    deltaT = writeInterval/math.ceil(writeInterval/(0.45*c*mm/airSpeed))
+    # Courant number 0.45 at the slot air speed, and at most 90 us per 4 mm
+    # of cluster diameter (the slot's gate, run/disamatic/makeChamber.py)
+    step = min(0.45*c*mm/airSpeed, 9e-5*dc/4)
+    deltaT = writeInterval/math.ceil(writeInterval/step)
 
     v = lambda *p: '(' + ' '.join('%.9g' % (q*mm) for q in p) + ')'
     # blockMesh: 4 x 2 x 4 chamber vertices, then the slot's top
@@ -539,7 +542,8 @@ def main():
         f'endTime {shot.number("endTime"):.9g};',
         f'slotSandFraction {sandFraction:.6g};',
         f'slotAirFraction {1 - sandFraction:.6g};',
-        '// Air step: Courant number 0.45 at the slot air speed',
+        '// Air step: Courant number 0.45 at the slot air speed, at most '
+        '90 us per 4 mm of cluster diameter (the slot\'s gate)',
         f'deltaT {deltaT:.9g};',
         f'writeInterval {writeInterval:g};',
         f'cellSize {c*mm:.9g};',
