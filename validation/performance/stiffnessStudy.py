@@ -18,8 +18,9 @@ runs the default chamber (run/disamatic, the air coupled) at E and at
 - the largest and the mean contact overlap over radius (overlap.dat);
 - the cost: the solver's CPU time (ExecutionTime) at the stiffer modulus
   over the softened one's, run for run.
-One chamber after the other, two shots at a time (Allrun). About 50
-minutes with the defaults on this machine.
+One chamber after the other, two shots at a time (Allrun). About 2
+minutes with the defaults on this machine (2026-12-21; 50 minutes on a
+slow day of the 180 us step).
 
     validation/performance/stiffnessStudy.py [--factor 10] [--seeds 3]
         [--vents 3] [--base 1]
