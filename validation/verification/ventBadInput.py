@@ -8,7 +8,10 @@ patch that is not a wall, a vent plug off every wall or of zero size), the shot'
 negative value, a mass flow the lattice cannot carry), the pressure-driven
 shot's patch, the hopper-driven shot's column (constant/shotColumn: a
 pressure table not increasing in time, a negative pressure, a column of
-zero length, no vent open) and the air's alphacMin.
+zero length, no vent open), the air's alphacMin, and the air's Courant
+number beyond system/controlDict's maxCourant (a diverging air stops with
+that error, not a floating-point exception; a maxCourant that is not
+positive stops at the start).
 """
 
 import os
@@ -116,6 +119,12 @@ def main():
                  ['alphacMin', 'transportProperties'])
     expect_error('missing ventSettings', [], ['ventSettings'],
                  removals=[VENTS])
+    expect_error('air Courant number above maxCourant',
+                 [('system/controlDict', 'maxCourant', 1e-4)],
+                 ['Courant number', 'maxCourant', 'controlDict'])
+    expect_error('maxCourant not positive',
+                 [('system/controlDict', 'maxCourant', -1)],
+                 ['maxCourant', 'positive', 'controlDict'])
     V.finish()
 
 

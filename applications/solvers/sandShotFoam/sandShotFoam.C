@@ -146,6 +146,8 @@ int main(int argc, char *argv[])
                     air.turbulence().correct();
                 }
             }
+
+            air.checkCourant();
         }
         airSeconds += stepTimer.cpuTimeIncrement();
 

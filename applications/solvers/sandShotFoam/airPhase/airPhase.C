@@ -179,10 +179,20 @@ Foam::airPhase::airPhase(fvMesh& mesh)
     alphac_(),
     alphacMin_(readNonNegative("alphacMin", 0.36)),
     thetaSmoothingLength_(readNonNegative("thetaSmoothingLength", 0)),
+    maxCourant_
+    (
+        mesh.time().controlDict().getOrDefault<scalar>("maxCourant", 5)
+    ),
     coupled_(false),
     pRefCell_(0),
     pRefValue_(0)
 {
+    if (!(maxCourant_ > 0))
+    {
+        FatalIOErrorInFunction(mesh.time().controlDict())
+            << "maxCourant = " << maxCourant_ << " must be positive in "
+            << mesh.time().controlDict().name() << nl << exit(FatalIOError);
+    }
     IOobject alphacIO
     (
         "alphac",
@@ -395,6 +405,24 @@ Foam::scalar Foam::airPhase::CourantNumber() const
     );
     return
         0.5*gMax(sumPhi/mesh_.V().field())*mesh_.time().deltaTValue();
+}
+
+
+void Foam::airPhase::checkCourant() const
+{
+    const scalar Co = CourantNumber();
+    if (Co > maxCourant_)
+    {
+        const Time& runTime = mesh_.time();
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "The air's Courant number " << Co << " at t = "
+            << runTime.timeName() << " s exceeds maxCourant " << maxCourant_
+            << " (" << runTime.controlDict().name() << "): the air is "
+            << "diverging. The times written so far are kept. Shorten "
+            << "deltaT there, or look for cells much smaller than their "
+            << "neighbours where the sand flows in." << nl
+            << exit(FatalIOError);
+    }
 }
 
 

@@ -29,6 +29,11 @@ Description
     after a run's first step (a bed injected in place, a restart's
     particles) is its initial state and displaces nothing.
 
+    A coupled run stops with an error naming system/controlDict's
+    maxCourant (default 5; the chamber runs below 0.5) when the air's
+    Courant number exceeds it: the air is then diverging, and the written
+    times are kept.
+
     With the cloud's "coupled false" the air is not solved: it stays as
     read (at rest for the DEM-only sand shot) and the particles feel it
     one way; the fields p, phi and the turbulence model are then not read.
@@ -102,6 +107,10 @@ private:
         scalar alphacMin_;
 
         scalar thetaSmoothingLength_;
+
+        //- The air's Courant number above which the run stops as diverging
+        //  (system/controlDict maxCourant, default 5)
+        scalar maxCourant_;
 
         bool coupled_;
 
@@ -256,6 +265,11 @@ public:
 
         //- Largest Courant number of the air (coupled runs)
         scalar CourantNumber() const;
+
+        //- Stop the run, naming system/controlDict's maxCourant, when the
+        //  air's Courant number exceeds it: the air is diverging (a run
+        //  that blew up would otherwise end in a floating-point exception)
+        void checkCourant() const;
 };
 
 

@@ -67,8 +67,8 @@ Foam::discrepancyWorkflow::discrepancyWorkflow
         md_ << "Nothing is measured of";
         for (const auto& x : deferred) md_ << ' ' << x;
         md_ << ": the fit does not run " << (deferred.size() > 1 ? "them" :
-            "it") << "; step 5 runs it near the final model to rank it as "
-            << "the next measurement.\n\n";
+            "it") << "; step 5 runs each near the final model to rank it "
+            << "as a next measurement.\n\n";
     }
 }
 
