@@ -26,6 +26,7 @@ import sys
 # The longest step the slot's gate allows for 4 mm clusters [s]
 SLOT_STEP = 9e-5
 
+
 @functools.lru_cache(maxsize=None)
 def foam_value(path, entry):
     """The value of an entry of an OpenFOAM dictionary, read by
