@@ -311,16 +311,18 @@ def identifiability_test():
         failures.append('the pile and the slump do not separate mu_s,p-p '
                         'from mu_r,p-p here, yet the pair is not flagged')
     # the ring shear, not run by the fit, is ranked from runs made for it
-    ring = [o for o in ('tau250', 'tau500', 'tau1000')
-            if value(first, 'identifiability/shrinks/ringShear_' + o)]
-    slow = [o for o in ('slowSpread', 'slowSlump')
-            if value(first, 'identifiability/shrinks/slumpSlowLift_' + o)]
+    # each shrink read once: (experiment, observable) -> shrink or None
+    shrinks = {(x, o): value(first, 'identifiability/shrinks/%s_%s' % (x, o))
+               for x, names in (('ringShear', ('tau250', 'tau500', 'tau1000')),
+                                ('slumpSlowLift', ('slowSpread', 'slowSlump')))
+               for o in names}
+    ring = [o for (x, o), v in shrinks.items() if x == 'ringShear' and v]
+    slow = [o for (x, o), v in shrinks.items() if x == 'slumpSlowLift' and v]
     nxt_x = value(first, 'identifiability/nextExperiment/experiment')
 
     def ranked(experiment, names):
-        return ' '.join('%s %.0f %%' % (o, 100*float(value(
-            first, 'identifiability/shrinks/%s_%s' % (experiment, o))))
-            for o in names) or 'no'
+        return ' '.join('%s %.0f %%' % (o, 100*float(shrinks[experiment, o]))
+                        for o in names) or 'no'
     print('  not measured, ranked: ring shear %s; slow slump %s; best '
           'experiment %s (%s)' % (ranked('ringShear', ring),
                                   ranked('slumpSlowLift', slow), nxt_x,
