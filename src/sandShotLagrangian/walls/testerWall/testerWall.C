@@ -69,8 +69,9 @@ Foam::testerWall::testerWall(const word& name, const dictionary& dict)
     rotates_(false),
     rotationOrigin_(Zero),
     rotationAxis_(Zero),
-    omega_(0),
+    omega_(),
     rotationStart_(0),
+    rotation_{-VGREAT, 0, 1, 0},
     servoLoad_(),
     servoMaxSpeed_(0),
     servoApproachSpeed_(0),
@@ -158,7 +159,7 @@ Foam::testerWall::testerWall(const word& name, const dictionary& dict)
         rotates_ = true;
         rotationOrigin_ = d.get<point>("origin");
         rotationAxis_ = unitVector(d, "axis");
-        omega_ = d.get<scalar>("omega");
+        omega_ = Function1<scalar>::New("omega", d);
         rotationStart_ = d.getOrDefault<scalar>("start", 0);
 
         // Turning must leave the surface in place: about the plane's
@@ -252,9 +253,9 @@ Foam::vector Foam::testerWall::velocityAt
     {
         u += servoSpeed_*direction_;
     }
-    if (rotates_ && t > rotationStart_)
+    if (rotates_)
     {
-        u += omega_*(rotationAxis_ ^ (x - rotationOrigin_));
+        u += rotationAt(t).omega*(rotationAxis_ ^ (x - rotationOrigin_));
     }
     return u;
 }
@@ -295,9 +296,10 @@ Foam::label Foam::testerWall::sites
         {
             // The lattice turns with the plane: find the particle in the
             // plane's own frame, where the spheres stand still
-            const scalar a = angle(t);
+            const rotationState& turn = rotationAt(t);
+            const scalar c = turn.cosAngle, s = turn.sinAngle;
             const point xb =
-                rotationOrigin_ + rotate(x - shift - rotationOrigin_, -a);
+                rotationOrigin_ + rotate(x - shift - rotationOrigin_, c, -s);
             const vector dx(xb - origin_);
             const scalar u = (dx & latticeE1_)/roughSpacing_;
             const scalar v = (dx & latticeE2_)/roughSpacing_;
@@ -307,17 +309,17 @@ Foam::label Foam::testerWall::sites
             {
                 for (label j = j0 - 1; j <= j0 + 1; ++j)
                 {
-                    const point c =
+                    const point centre =
                         origin_
                       + roughSpacing_*(i*latticeE1_ + j*latticeE2_);
-                    const vector toParticle(xb - c);
+                    const vector toParticle(xb - centre);
                     const scalar gap = mag(toParticle);
                     if (gap < r + Rs && gap > SMALL && n < maxSites)
                     {
-                        const point siteb = c + Rs/gap*toParticle;
+                        const point siteb = centre + Rs/gap*toParticle;
                         points[n++] =
                             rotationOrigin_
-                          + rotate(siteb - rotationOrigin_, a) + shift;
+                          + rotate(siteb - rotationOrigin_, c, s) + shift;
                     }
                 }
             }
@@ -349,25 +351,38 @@ Foam::label Foam::testerWall::sites
 }
 
 
-Foam::scalar Foam::testerWall::angle(const scalar t) const
+const Foam::testerWall::rotationState& Foam::testerWall::rotationAt
+(
+    const scalar t
+) const
 {
-    return rotates_ ? omega_*max(t - rotationStart_, scalar(0)) : 0;
+    if (t != rotation_.time)
+    {
+        scalar omega = 0, angle = 0;
+        if (rotates_ && t > rotationStart_)
+        {
+            omega = omega_->value(t);
+            angle = omega_->integrate(rotationStart_, t);
+        }
+        rotation_ = {t, omega, cos(angle), sin(angle)};
+    }
+    return rotation_;
 }
 
 
 Foam::vector Foam::testerWall::rotate
 (
     const vector& v,
-    const scalar angle
+    const scalar c,
+    const scalar s
 ) const
 {
-    if (!rotates_ || angle == 0)
+    if (!rotates_)
     {
         return v;
     }
     // Rodrigues' formula about the unit rotation axis
     const vector& k = rotationAxis_;
-    const scalar c = cos(angle), s = sin(angle);
     return c*v + s*(k ^ v) + (1 - c)*(k & v)*k;
 }
 

@@ -34,7 +34,10 @@ Description
     - translation { velocity (vx vy vz); start 0.5; end 1; }
     - rotation    { origin (x y z); axis (0 0 1); omega 2; start 0; }
       about an axis along the plane's normal or the cylinder's axis, so the
-      surface stays in place and only its velocity changes;
+      surface stays in place and only its velocity changes; omega [rad/s]
+      is a Function1 of time (a constant, or e.g. a table that stops the
+      ring between the ring shear test's pre-shear and its shear to
+      failure), the angle its integral from start;
     - servo (plane)  { load table (...); maxSpeed 0.01; approachSpeed 0.1;
                          start 0.1; gain 0.008; integralTime 0.02; }
       moves the plane along its normal so that the normal load of the sand
@@ -121,8 +124,19 @@ private:
         bool rotates_;
         point rotationOrigin_;
         vector rotationAxis_;
-        scalar omega_;
+        autoPtr<Function1<scalar>> omega_;
         scalar rotationStart_;
+
+        //- The rotation at the time last asked for: sites() is called for
+        //  every particle at one time, and a table's integral is a search
+        struct rotationState
+        {
+            scalar time;
+            scalar omega;
+            scalar cosAngle;
+            scalar sinAngle;
+        };
+        mutable rotationState rotation_;
 
         // Servo
         autoPtr<Function1<scalar>> servoLoad_;
@@ -172,11 +186,12 @@ private:
         //- The wall's surface velocity at x, time t
         vector velocityAt(const point& x, const scalar t) const;
 
-        //- Angle turned by time t [rad]
-        scalar angle(const scalar t) const;
+        //- The angular speed and the angle turned by time t (cached)
+        const rotationState& rotationAt(const scalar t) const;
 
-        //- Rotate v by angle about the rotation axis
-        vector rotate(const vector& v, const scalar angle) const;
+        //- Rotate v about the rotation axis by the angle of cosine c and
+        //  sine s
+        vector rotate(const vector& v, const scalar c, const scalar s) const;
 
 
 public:

@@ -34,7 +34,59 @@ void Foam::RingShear<CloudType>::checkCoeffs() const
             bad("stages", "must be windows (start end) with end > start");
         }
     }
+    forAll(failure_, i)
+    {
+        if (failure_[i].y() <= failure_[i].x())
+        {
+            bad("failure", "must be windows (start end) with end > start");
+        }
+    }
+    if (failure_.size() && failureBlock_ <= 0)
+    {
+        bad("failureBlock", "must be positive");
+    }
     if (interval_ < 1) bad("interval", "must be at least 1");
+}
+
+
+template<class CloudType>
+void Foam::RingShear<CloudType>::addToFailure
+(
+    const scalar t,
+    const scalar sigma,
+    const scalar tau
+)
+{
+    forAll(failure_, i)
+    {
+        const scalar t0 = failure_[i].x(), t1 = failure_[i].y();
+        if (t <= t0)
+        {
+            continue;
+        }
+        // The block of this step; a step past the window closes its last
+        const scalar block =
+            t > t1 ? -1 : std::ceil((t - t0)/failureBlock_ - 1e-9) - 1;
+        if (blockSteps_[i] > 0 && block != blockIndex_[i])
+        {
+            const scalar meanTau = blockTauSum_[i]/blockSteps_[i];
+            if (meanTau > peakTau_[i])
+            {
+                peakTau_[i] = meanTau;
+                peakSigma_[i] = blockSigmaSum_[i]/blockSteps_[i];
+                peakTime_[i] =
+                    min(t0 + (blockIndex_[i] + 1)*failureBlock_, t1);
+            }
+            blockSigmaSum_[i] = blockTauSum_[i] = blockSteps_[i] = 0;
+        }
+        if (block >= 0)
+        {
+            blockIndex_[i] = block;
+            blockSigmaSum_[i] += sigma;
+            blockTauSum_[i] += tau;
+            blockSteps_[i] += 1;
+        }
+    }
 }
 
 
@@ -76,14 +128,25 @@ void Foam::RingShear<CloudType>::findLid()
 template<class CloudType>
 void Foam::RingShear<CloudType>::writeYieldLocus() const
 {
-    // Least squares tau = c + sigma tan(phi) over the stages with data
+    // Least squares tau = c + sigma tan(phi) over the failure points, or
+    // without failure windows over the stages' steady means
     DynamicList<scalar> sigma, tau;
-    forAll(stages_, i)
+    DynamicList<label> point;
+    const bool toFailure = failure_.size();
+    const label nPoints = toFailure ? failure_.size() : stages_.size();
+    for (label i = 0; i < nPoints; ++i)
     {
-        if (stageSteps_[i] > 0)
+        if (toFailure && peakTau_[i] >= 0)
+        {
+            sigma.append(peakSigma_[i]);
+            tau.append(peakTau_[i]);
+            point.append(i);
+        }
+        else if (!toFailure && stageSteps_[i] > 0)
         {
             sigma.append(sigmaSum_[i]/stageSteps_[i]);
             tau.append(tauSum_[i]/stageSteps_[i]);
+            point.append(i);
         }
     }
 
@@ -105,27 +168,73 @@ void Foam::RingShear<CloudType>::writeYieldLocus() const
         phi = radToDeg(atan(slope));
     }
 
-    Info<< "ringShear: yield locus from " << sigma.size() << " stages: sigma "
-        << sigma << " Pa, tau " << tau << " Pa; friction angle = " << phi
-        << " deg, cohesion = " << c << " Pa" << endl;
-
-    if (Pstream::master())
+    if (toFailure)
     {
-        autoPtr<OFstream> file = startTimeFile(*this, "yieldLocus.dat", 8);
-        OFstream& os = file();
-        os  << "# ringShear " << this->modelName() << ": steady shear stress "
-            << "of each stage and the yield locus tau = c + sigma tan(phi)"
-            << nl << "# frictionAngle_deg " << phi << nl
-            << "# cohesion_Pa " << c << nl
+        forAll(point, k)
+        {
+            const label i = point[k];
+            const Vector2D<scalar>& w = failure_[i];
+            if (peakTime_[i] > w.y() - 0.5*failureBlock_)
+            {
+                WarningInFunction
+                    << "ringShear " << this->modelName() << ": the shear "
+                    << "stress of failure window " << i << " (" << w.x()
+                    << ' ' << w.y() << ") was still rising at its end: the "
+                    << "sand had not failed; lengthen the window" << endl;
+            }
+        }
+    }
+
+    const word kind(toFailure ? "failure points" : "stages");
+    Info<< "ringShear: yield locus from " << sigma.size() << ' ' << kind
+        << ": sigma " << sigma << " Pa, tau " << tau
+        << " Pa; friction angle = " << phi << " deg, cohesion = " << c
+        << " Pa" << endl;
+
+    if (!Pstream::master())
+    {
+        return;
+    }
+    autoPtr<OFstream> file = startTimeFile(*this, "yieldLocus.dat", 8);
+    OFstream& os = file();
+    os  << "# ringShear " << this->modelName() << ": "
+        << (toFailure
+            ? "peak shear stress of each shear to failure"
+            : "steady shear stress of each stage")
+        << " and the yield locus tau = c + sigma tan(phi)" << nl
+        << "# frictionAngle_deg " << phi << nl
+        << "# cohesion_Pa " << c << nl
+        << (toFailure
+            ? "# point start_s end_s sigma_Pa tau_Pa peak_s"
+            : "# stage start_s end_s sigma_Pa tau_Pa") << nl;
+    forAll(point, k)
+    {
+        const label i = point[k];
+        const Vector2D<scalar>& w = toFailure ? failure_[i] : stages_[i];
+        os  << i << ' ' << w.x() << ' ' << w.y() << ' ' << sigma[k] << ' '
+            << tau[k];
+        if (toFailure)
+        {
+            os  << ' ' << peakTime_[i];
+        }
+        os  << nl;
+    }
+
+    if (toFailure)
+    {
+        autoPtr<OFstream> pre = startTimeFile(*this, "preShear.dat", 8);
+        pre()
+            << "# ringShear " << this->modelName() << ": steady shear "
+            << "stress of each pre-shear stage" << nl
             << "# stage start_s end_s sigma_Pa tau_Pa" << nl;
-        label k = 0;
         forAll(stages_, i)
         {
             if (stageSteps_[i] > 0)
             {
-                os  << i << ' ' << stages_[i].x() << ' ' << stages_[i].y()
-                    << ' ' << sigma[k] << ' ' << tau[k] << nl;
-                ++k;
+                pre()
+                    << i << ' ' << stages_[i].x() << ' ' << stages_[i].y()
+                    << ' ' << sigmaSum_[i]/stageSteps_[i] << ' '
+                    << tauSum_[i]/stageSteps_[i] << nl;
             }
         }
     }
@@ -151,11 +260,32 @@ Foam::RingShear<CloudType>::RingShear
     (
         this->coeffDict().template get<List<Vector2D<scalar>>>("stages")
     ),
+    failure_
+    (
+        this->coeffDict().template getOrDefault<List<Vector2D<scalar>>>
+        (
+            "failure",
+            List<Vector2D<scalar>>()
+        )
+    ),
+    failureBlock_
+    (
+        failure_.size()
+      ? this->coeffDict().template get<scalar>("failureBlock")
+      : 0
+    ),
     interval_(this->coeffDict().template getOrDefault<label>("interval", 10)),
     stepsSinceLine_(0),
     sigmaSum_(stages_.size(), Zero),
     tauSum_(stages_.size(), Zero),
     stageSteps_(stages_.size(), Zero),
+    blockSigmaSum_(failure_.size(), Zero),
+    blockTauSum_(failure_.size(), Zero),
+    blockSteps_(failure_.size(), Zero),
+    blockIndex_(failure_.size(), scalar(-1)),
+    peakSigma_(failure_.size(), Zero),
+    peakTau_(failure_.size(), scalar(-1)),
+    peakTime_(failure_.size(), Zero),
     walls_(nullptr),
     lid_(-1),
     filePtr_()
@@ -171,6 +301,26 @@ Foam::RingShear<CloudType>::RingShear
         tauSum_ = scalarList(stages_.size(), Zero);
         stageSteps_ = scalarList(stages_.size(), Zero);
     }
+    const wordList failureState
+    ({
+        "blockSigmaSum", "blockTauSum", "blockSteps", "blockIndex",
+        "peakSigma", "peakTau", "peakTime"
+    });
+    scalarList* failureLists[] =
+    {
+        &blockSigmaSum_, &blockTauSum_, &blockSteps_, &blockIndex_,
+        &peakSigma_, &peakTau_, &peakTime_
+    };
+    forAll(failureState, k)
+    {
+        scalarList stored;
+        this->getModelProperty(failureState[k], stored);
+        // Kept only if the windows are the run's own
+        if (stored.size() == failure_.size())
+        {
+            *failureLists[k] = stored;
+        }
+    }
 }
 
 
@@ -183,11 +333,20 @@ Foam::RingShear<CloudType>::RingShear(const RingShear<CloudType>& rs)
     innerRadius_(rs.innerRadius_),
     outerRadius_(rs.outerRadius_),
     stages_(rs.stages_),
+    failure_(rs.failure_),
+    failureBlock_(rs.failureBlock_),
     interval_(rs.interval_),
     stepsSinceLine_(0),
     sigmaSum_(rs.sigmaSum_),
     tauSum_(rs.tauSum_),
     stageSteps_(rs.stageSteps_),
+    blockSigmaSum_(rs.blockSigmaSum_),
+    blockTauSum_(rs.blockTauSum_),
+    blockSteps_(rs.blockSteps_),
+    blockIndex_(rs.blockIndex_),
+    peakSigma_(rs.peakSigma_),
+    peakTau_(rs.peakTau_),
+    peakTime_(rs.peakTime_),
     walls_(nullptr),
     lid_(-1),
     filePtr_()
@@ -225,6 +384,22 @@ void Foam::RingShear<CloudType>::postEvolve()
     this->setModelProperty("sigmaSum", sigmaSum_);
     this->setModelProperty("tauSum", tauSum_);
     this->setModelProperty("stageSteps", stageSteps_);
+    if (failure_.size())
+    {
+        addToFailure(t, sigma, tau);
+        if (last)
+        {
+            // The run ends: close the blocks still open
+            addToFailure(VGREAT, 0, 0);
+        }
+        this->setModelProperty("blockSigmaSum", blockSigmaSum_);
+        this->setModelProperty("blockTauSum", blockTauSum_);
+        this->setModelProperty("blockSteps", blockSteps_);
+        this->setModelProperty("blockIndex", blockIndex_);
+        this->setModelProperty("peakSigma", peakSigma_);
+        this->setModelProperty("peakTau", peakTau_);
+        this->setModelProperty("peakTime", peakTime_);
+    }
 
     if (++stepsSinceLine_ >= interval_ || last)
     {

@@ -17,13 +17,23 @@ Description
     - shear stress   tau = 3 |T|/(2 pi (Ro^3 - Ri^3)), T the torque of the
       sand on the lid about its axis (tau uniform over the annulus);
     - for each stage (a time window (start end) after the shear has become
-      steady at one normal load) the means of sigma and tau; at the end of
-      the run the yield locus tau = c + sigma tan(phi) fitted to them by
-      least squares: the friction angle phi and the cohesion intercept c.
+      steady at one normal load) the means of sigma and tau;
+    - optionally, for each failure window (a shear to failure after a
+      pre-shear, as a Schulze tester measures a yield locus: ASTM D6773),
+      the peak of tau: the largest mean over consecutive blocks of
+      failureBlock seconds, with the mean sigma of that block;
+    - at the end of the run the yield locus tau = c + sigma tan(phi)
+      fitted by least squares to the failure points (without failure
+      windows: to the stages' steady means), the friction angle phi and
+      the cohesion intercept c.
     Writes postProcessing/lagrangian/<cloud>/<name>/<startTime>/ringShear.dat
     (t, sigma, tau; every interval steps) and, at the end, yieldLocus.dat
-    (a line a stage, the fit in the header); the last `ringShear:` line of
-    the log is the run's summary. The stage sums are kept for restarts.
+    (a line a point of the locus, the fit in the header) and, with failure
+    windows, preShear.dat (the stages' steady means: a Schulze test's
+    pre-shear points, which should agree with each other); the last
+    `ringShear:` line of the log is the run's summary. A peak in a window's
+    last block is flagged: the sand had not failed yet. The sums are kept
+    for restarts.
 
 Usage
     \verbatim
@@ -38,6 +48,8 @@ Usage
             innerRadius 0.02;           // [m]
             outerRadius 0.044;          // [m]
             stages      ((0.3 0.5) (0.7 0.9) (1.1 1.3));  // [s]
+            failure     ((0.5 0.7) (0.9 1.1));  // optional [s]
+            failureBlock 0.05;          // [s] with failure
             interval    10;             // optional: steps between lines
         }
     }
@@ -78,6 +90,10 @@ class RingShear
         //- Averaging windows (start end) [s]
         List<Vector2D<scalar>> stages_;
 
+        //- Shear-to-failure windows (start end) [s] and their block [s]
+        List<Vector2D<scalar>> failure_;
+        scalar failureBlock_;
+
         label interval_;
         label stepsSinceLine_;
 
@@ -85,6 +101,16 @@ class RingShear
         scalarList sigmaSum_;
         scalarList tauSum_;
         scalarList stageSteps_;
+
+        //- Each failure window: the current block's sums and steps, its
+        //  index, and the peak block's sigma and tau and end time
+        scalarList blockSigmaSum_;
+        scalarList blockTauSum_;
+        scalarList blockSteps_;
+        scalarList blockIndex_;
+        scalarList peakSigma_;
+        scalarList peakTau_;
+        scalarList peakTime_;
 
         //- The lid, found on first use
         AnalyticWalls<CloudType>* walls_;
@@ -99,6 +125,9 @@ class RingShear
 
         //- Find the analyticWalls function object and its lid
         void findLid();
+
+        //- Add a step's sigma and tau to the failure windows' blocks
+        void addToFailure(const scalar t, const scalar sigma, const scalar tau);
 
         //- Fit the yield locus, write and report it
         void writeYieldLocus() const;
