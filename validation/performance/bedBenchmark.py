@@ -7,12 +7,21 @@ greenSandPair/greenSandWall), in OpenFOAM's stock pairSpringSliderDashpot
 models differ) and in LIGGGHTS (Debian package, the closest equivalent
 law), serially and on MPI ranks, alternating the codes run after run.
 
-The bed: N spheres of 2 mm (2500 kg/m^3, E 5 MPa, nu 0.3) on a simple cubic
-lattice of 0.9999 d spacing in a box with walls, under gravity: a dense bed
-at rest in contact from the first step (coordination number 6 inside, less
-at the walls), with cohesion and rolling resistance on. It is a benchmark
-bed, not a random packing: settling 1e5 spheres first would take longer
-than the benchmark.
+The bed (--case bed, the default): N spheres of 2 mm (2500 kg/m^3, E 5 MPa,
+nu 0.3) on a simple cubic lattice of 0.9999 d spacing in a box with walls,
+under gravity: a dense bed at rest in contact from the first step
+(coordination number 6 inside, less at the walls), with cohesion and
+rolling resistance on. It is a benchmark bed, not a random packing:
+settling 1e5 spheres first would take longer than the benchmark.
+
+The flowing case (--case column): the same spheres as a column a wide, a
+deep and 2a tall against the end wall of a box 4a long, on a lattice of
+1.02 d jittered by up to 0.01 d (the same positions in both codes, from a
+fixed seed), cohesion off: the column slumps and runs out along the box
+for the whole run, so the contacts change and the neighbour lists are
+rebuilt as in a shot. It starts in one end of the box: a decomposition
+along the box (--split x, the slab) puts all of it on one rank, one across
+it (--split y) halves it by symmetry.
 
 Laws (where they differ):
 - sandShotFoam: greenSandPair/greenSandWall: Hertz-Mindlin with damping
@@ -34,18 +43,20 @@ the first steps excluded), wall time per step, peak memory (largest
 process), mean coordination number and kinetic energy at the end (the
 same physics check: a fast wrong answer shows), and the ratio to LIGGGHTS.
 
-Usage: bedBenchmark.py [--sizes 10000,40000,100000] [--ranks 1,2]
-                       [--repeats 3] [--slowRepeats N] [--steps 200]
+Usage: bedBenchmark.py [--case bed|column] [--sizes 10000,40000,100000]
+                       [--ranks 1,2] [--split x|y] [--repeats 3]
+                       [--slowRepeats N] [--steps 200 (column: 4000)]
                        [--subSteps 20]
                        [--codes fast,green,stock,liggghts]
-Writes validation/build/performance/results-<date>.md and prints the table
-(copy it into validation/performance/README.md).
+Writes validation/build/performance/results-<case>-<date>.md and prints the
+table (copy it into validation/performance/README.md).
 """
 
 import argparse
 import datetime
 import math
 import os
+import random
 import re
 import shutil
 import statistics
@@ -68,6 +79,27 @@ def lattice(n):
     nx = max(2, round((n/0.8)**(1/3)))
     nz = max(2, round(n/(nx*nx)))
     return nx, nx, nz
+
+
+COLUMN_SPACING = 1.02*D
+COLUMN_JITTER = 0.01*D
+
+
+def geometry(case, n):
+    """The box (L, W, H) and the sphere centres of a case of about n."""
+    if case == 'bed':
+        nx, ny, nz = lattice(n)
+        centres = [((i + 0.5)*SPACING, (j + 0.5)*SPACING, (k + 0.5)*SPACING)
+                   for k in range(nz) for j in range(ny) for i in range(nx)]
+        return (nx*SPACING, ny*SPACING, nz*SPACING + 2*D), centres
+    a = max(2, round((n/2)**(1/3)))
+    rng = random.Random(1)
+    s, e = COLUMN_SPACING, COLUMN_JITTER
+    centres = [((i + 0.5)*s + rng.uniform(-e, e),
+                (j + 0.5)*s + rng.uniform(-e, e),
+                (k + 0.5)*s + rng.uniform(-e, e))
+               for k in range(2*a) for j in range(a) for i in range(a)]
+    return (4*a*s, a*s, 2*a*s + 2*D), centres
 
 
 def sh(cmd, cwd, log=None):
@@ -96,7 +128,7 @@ GREEN = '''
         greenSandPairCoeffs
         {
             restitution 0.3; staticFriction 0.6; rollingResistance 0.3;
-            cohesionEnergy 0.05; nSubCycles %(sub)d;
+            cohesionEnergy %(W)r; nSubCycles %(sub)d;
         }
         wallModel greenSandWall;
         greenSandWallCoeffs
@@ -123,9 +155,8 @@ STOCK = '''
 '''
 
 
-def foam_case(path, n, steps, law, ranks, subSteps):
-    nx, ny, nz = lattice(n)
-    L, W, H = nx*SPACING, ny*SPACING, nz*SPACING + 2*D
+def foam_case(path, case, n, steps, law, ranks, split, subSteps):
+    (L, W, H), centres = geometry(case, n)
     cells = [max(1, int(L/(2*D))), max(1, int(W/(2*D))),
              max(1, int(H/(2*D)))]
     for sub in ('0', 'constant', 'system'):
@@ -152,8 +183,8 @@ interpolationSchemes { default linear; } snGradSchemes { default corrected; }
     w('system/fvSolution', FOAM_HEADER % ('dictionary', 'fvSolution') + '\n')
     w('system/decomposeParDict', FOAM_HEADER % ('dictionary',
       'decomposeParDict') + '''
-numberOfSubdomains %d; method simple; coeffs { n (%d 1 1); }
-''' % (ranks, ranks))
+numberOfSubdomains %d; method simple; coeffs { n (%s); }
+''' % (ranks, ' '.join(str(ranks if a == split else 1) for a in 'xyz')))
     w('constant/g', FOAM_HEADER % ('uniformDimensionedVectorField', 'g') +
       'dimensions [0 1 -2 0 0 0 0]; value (0 0 -9.81);\n')
     w('constant/transportProperties', FOAM_HEADER % ('dictionary',
@@ -164,12 +195,9 @@ boundaryField { walls { type noSlip; } }
 ''')
     with open(os.path.join(path, 'constant/bedPositions'), 'w') as f:
         f.write(FOAM_HEADER % ('vectorField', 'bedPositions'))
-        f.write('%d\n(\n' % (nx*ny*nz))
-        for k in range(nz):
-            for j in range(ny):
-                for i in range(nx):
-                    f.write('(%.9g %.9g %.9g)\n' % ((i + 0.5)*SPACING,
-                            (j + 0.5)*SPACING, (k + 0.5)*SPACING))
+        f.write('%d\n(\n' % len(centres))
+        for c in centres:
+            f.write('(%.9g %.9g %.9g)\n' % c)
         f.write(')\n')
     w('constant/sandCloudProperties', FOAM_HEADER % ('dictionary',
       'sandCloudProperties') + '''
@@ -210,10 +238,11 @@ cloudFunctions
     final { type particleHistory; interval %d; maxParticles %d; }
 }
 ''' % (D, 'greenSandFast' if law == 'fast' else 'pairCollision', D,
-       (STOCK if law == 'stock' else GREEN % dict(sub=subSteps)),
-       steps//subSteps,
-       nx*ny*nz + 10))
-    return nx*ny*nz
+       (STOCK if law == 'stock' else GREEN % dict(
+           sub=subSteps, W=(0.05 if case == 'bed' else 0.0))),
+       max(1, steps//subSteps - 1),     # the first and the last step
+       len(centres) + 10))
+    return len(centres)
 
 
 def run_foam(path, ranks):
@@ -286,10 +315,16 @@ def coordination(points):
     return 2*contacts/len(points)
 
 
-def liggghts_case(path, n, steps):
-    nx, ny, nz = lattice(n)
-    L, W, H = nx*SPACING, ny*SPACING, nz*SPACING + 2*D
+def liggghts_case(path, case, n, steps, ranks, split):
+    (L, W, H), centres = geometry(case, n)
     os.makedirs(path, exist_ok=True)
+    with open(os.path.join(path, 'data.spheres'), 'w') as f:
+        f.write('LIGGGHTS data: the spheres of bedBenchmark.py\n\n'
+                '%d atoms\n1 atom types\n\n0 %r xlo xhi\n0 %r ylo yhi\n'
+                '0 %r zlo zhi\n\nAtoms\n\n' % (len(centres), L, W, H))
+        for i, c in enumerate(centres):
+            # atom_style granular: id type diameter density x y z
+            f.write('%d 1 %r 2500 %.9g %.9g %.9g\n' % ((i + 1, D) + c))
     walls = ''.join(
         'fix w%d all wall/gran model hertz tangential history '
         'rolling_friction cdt primitive type 1 %s %r\n' % (i, p, v)
@@ -302,8 +337,8 @@ boundary f f f
 newton off
 communicate single vel yes
 units si
-region box block 0 %(L)r 0 %(W)r 0 %(H)r units box
-create_box 1 box
+processors %(grid)s
+read_data data.spheres
 neighbor %(skin)r bin
 neigh_modify delay 0
 fix m1 all property/global youngsModulus peratomtype 5e6
@@ -311,15 +346,11 @@ fix m2 all property/global poissonsRatio peratomtype 0.3
 fix m3 all property/global coefficientRestitution peratomtypepair 1 0.3
 fix m4 all property/global coefficientFriction peratomtypepair 1 0.6
 fix m5 all property/global coefficientRollingFriction peratomtypepair 1 0.3
-fix m6 all property/global cohesionEnergyDensity peratomtypepair 1 5e4
+fix m6 all property/global cohesionEnergyDensity peratomtypepair 1 %(k)r
 pair_style gran model hertz tangential history cohesion sjkr rolling_friction cdt
 pair_coeff * *
 timestep %(dt)r
 %(walls)sfix gravi all gravity 9.81 vector 0.0 0.0 -1.0
-lattice sc %(s)r origin 0.5 0.5 0.5
-region bed block 0 %(Lb)r 0 %(Wb)r 0 %(Hb)r units box
-create_atoms 1 region bed
-set group all density 2500 diameter %(d)r
 fix integr all nve/sphere
 compute rke all erotate/sphere
 compute cn all contact/atom
@@ -327,10 +358,11 @@ compute cnave all reduce ave c_cn
 thermo_style custom step atoms ke c_rke c_cnave cpu
 thermo %(steps)d
 run %(steps)d
-''' % dict(L=L, W=W, H=H, skin=0.1*D, dt=DT, walls=walls, s=SPACING,
-           Lb=nx*SPACING, Wb=ny*SPACING, Hb=nz*SPACING, d=D, steps=steps)
+''' % dict(skin=0.1*D, dt=DT, walls=walls, steps=steps,
+           k=(5e4 if case == 'bed' else 0.0),
+           grid=' '.join(str(ranks if a == split else 1) for a in 'xyz'))
     open(os.path.join(path, 'in.bed'), 'w').write(text)
-    return nx*ny*nz
+    return len(centres)
 
 
 def run_liggghts(path, ranks):
@@ -357,10 +389,15 @@ def ensure_liggghts():
 
 def main():
     ap = argparse.ArgumentParser()
+    ap.add_argument('--case', choices=('bed', 'column'), default='bed')
     ap.add_argument('--sizes', default='10000,40000,100000')
     ap.add_argument('--ranks', default='1,2')
+    ap.add_argument('--split', choices=('x', 'y', 'z'), default='x',
+                    help='the axis the ranks divide (simple decomposition)')
     ap.add_argument('--repeats', type=int, default=3)
-    ap.add_argument('--steps', type=int, default=200)
+    ap.add_argument('--steps', type=int, default=None,
+                    help='DEM steps (default 200 for the bed, 4000 for '
+                         'the column)')
     ap.add_argument('--slowRepeats', type=int, default=None,
                     help='repeats of the tracking-every-sub-step codes '
                          '(green, stock), if fewer: they take minutes a run '
@@ -369,6 +406,8 @@ def main():
                     help='DEM steps a fluid step (OpenFOAM codes)')
     ap.add_argument('--codes', default='fast,green,stock,liggghts')
     args = ap.parse_args()
+    if args.steps is None:
+        args.steps = 200 if args.case == 'bed' else 4000
     ensure_liggghts()
     if not os.environ.get('SANDSHOT_DIR'):
         raise SystemExit('Source etc/bashrc first (the OpenFOAM environment)')
@@ -383,14 +422,17 @@ def main():
                     if code in ('green', 'stock') and args.slowRepeats \
                             is not None and rep >= args.slowRepeats:
                         continue
-                    path = os.path.join(BUILD, '%s-%d-np%d' % (code, n, np_))
+                    path = os.path.join(BUILD, '%s-%s-%d-np%d'
+                                        % (args.case, code, n, np_))
                     if os.path.exists(path):
                         shutil.rmtree(path)
                     if code == 'liggghts':
-                        count = liggghts_case(path, n, args.steps)
+                        count = liggghts_case(path, args.case, n,
+                                              args.steps, np_, args.split)
                         r = run_liggghts(path, np_)
                     else:
-                        count = foam_case(path, n, args.steps, code, np_,
+                        count = foam_case(path, args.case, n, args.steps,
+                                          code, np_, args.split,
                                           args.subSteps)
                         r = run_foam(path, np_)
                     steps, seconds, rss, ke, cn = r
@@ -423,10 +465,12 @@ def main():
                                         med(4), ratio))
     table = '\n'.join(lines)
     stamp = datetime.date.today().isoformat()
-    out = os.path.join(BUILD, 'results-%s.md' % stamp)
+    out = os.path.join(BUILD, 'results-%s-%s.md' % (args.case, stamp))
     with open(out, 'w') as f:
-        f.write('# Bed benchmark, %s (%d steps, median of %d runs)\n\n%s\n'
-                % (stamp, args.steps, args.repeats, table))
+        f.write('# %s benchmark, %s (%d steps, median of %d runs, ranks '
+                'split along %s)\n\n%s\n' % (args.case, stamp, args.steps,
+                                               args.repeats, args.split,
+                                               table))
     print('\n' + table + '\n\nwritten to %s' % out)
 
 
