@@ -5,7 +5,8 @@ file and the entry (run/verification/ventedBox, each edit on a fresh clone):
 vent settings (an unknown group in openGroups, a negative or out-of-range
 resistance, a group matching no patch, a vent patch in no group, a vent
 patch that is not a wall, a vent plug off every wall or of zero size), the shot's tables (not increasing in time, a
-negative value, a mass flow the lattice cannot carry), the pressure-driven
+negative value, a mass flow the lattice cannot carry), a maxLayerAdvance
+that is not positive, the pressure-driven
 shot's patch, the hopper-driven shot's column (constant/shotColumn: a
 pressure table not increasing in time, a negative pressure, a column of
 zero length, no vent open), the air's alphacMin, and the air's Courant
@@ -102,6 +103,9 @@ def main():
                  [(V.CLOUD, INJ + 'massFlowRate',
                    'table ((0 0.1) (0.05 -0.1))')],
                  ['massFlowRate', 'negative', 'sandCloudProperties'])
+    expect_error('maxLayerAdvance not positive',
+                 [(V.CLOUD, INJ + 'maxLayerAdvance', '0')],
+                 ['maxLayerAdvance', 'positive', 'sandCloudProperties'])
     expect_error('mass flow above the lattice',
                  [(V.CLOUD, INJ + 'massFlowRate', 'table ((0 1) (0.05 1))')],
                  ['massFlowRate', 'exceeds', 'sandCloudProperties'])

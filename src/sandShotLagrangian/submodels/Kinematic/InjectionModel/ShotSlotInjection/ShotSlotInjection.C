@@ -210,7 +210,20 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
     stateTime_(0),
     stateLayers_(0),
     stateDistance_(0),
-    heldLayers_(this->template getModelProperty<scalar>("heldLayers"))
+    heldLayers_(this->template getModelProperty<scalar>("heldLayers")),
+    largestAdvance_
+    (
+        this->template getModelProperty<scalar>("largestAdvance")
+    ),
+    maxLayerAdvance_
+    (
+        this->coeffDict().template getOrDefault<scalar>
+        (
+            "maxLayerAdvance",
+            0.2
+        )
+    ),
+    warnedLongStep_(false)
 {
     const dictionary& d = this->coeffDict();
 
@@ -244,6 +257,12 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
         FatalIOErrorInFunction(d)
             << "duration = " << duration_ << " must be positive in "
             << d.name() << nl << exit(FatalIOError);
+    }
+    if (maxLayerAdvance_ <= 0)
+    {
+        FatalIOErrorInFunction(d)
+            << "maxLayerAdvance = " << maxLayerAdvance_ << " must be "
+            << "positive in " << d.name() << nl << exit(FatalIOError);
     }
     if (diameter_ <= 0 || spacing_ <= diameter_)
     {
@@ -407,7 +426,10 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
     stateTime_(im.stateTime_),
     stateLayers_(im.stateLayers_),
     stateDistance_(im.stateDistance_),
-    heldLayers_(im.heldLayers_)
+    heldLayers_(im.heldLayers_),
+    largestAdvance_(im.largestAdvance_),
+    maxLayerAdvance_(im.maxLayerAdvance_),
+    warnedLongStep_(false)
 {}
 
 
@@ -429,11 +451,14 @@ Foam::label Foam::ShotSlotInjection<CloudType>::parcelsToInject
 {
     progress(time0, layers0_, distance0_);
     progress(time1, layers1_, distance1_);
+    const scalar advance = (distance1_ - distance0_)/diameter_;
+    largestAdvance_ = max(largestAdvance_, advance);
 
     label newLayers =
         label(std::floor(layers1_)) - label(std::floor(layers0_));
     if (newLayers > 0 && slotOccupied())
     {
+        warnLongStep(time1, advance);
         // The sand below the slot has not moved on: this step's progress
         // is held back, the layer waits
         heldLayers_ += layers1_ - layers0_;
@@ -542,7 +567,9 @@ void Foam::ShotSlotInjection<CloudType>::info(Ostream& os)
     // The drive's sand the slot has held back so far (its layers waited
     // for the sand below to move on): injected + held = the drive's
     os  << "    Sand held back at the slot      = "
-        << heldLayers_*layerMass() << nl;
+        << heldLayers_*layerMass() << nl
+        << "    Largest layer advance a step    = " << largestAdvance_
+        << " diameters (maxLayerAdvance " << maxLayerAdvance_ << ")" << nl;
 
     if
     (
@@ -560,7 +587,36 @@ void Foam::ShotSlotInjection<CloudType>::info(Ostream& os)
     if (this->writeTime())
     {
         this->setModelProperty("heldLayers", heldLayers_);
+        this->setModelProperty("largestAdvance", largestAdvance_);
     }
+}
+
+
+template<class CloudType>
+void Foam::ShotSlotInjection<CloudType>::warnLongStep
+(
+    const scalar time1,
+    const scalar advance
+)
+{
+    if (advance <= maxLayerAdvance_ || warnedLongStep_)
+    {
+        return;
+    }
+    warnedLongStep_ = true;
+    const scalar deltaT = this->owner().db().time().deltaTValue();
+    WarningInFunction
+        << "At t = " << time1 << " s the slot held back a layer on a step "
+        << "(system/controlDict deltaT = " << deltaT << " s) that moved "
+        << "the layers by " << advance << " diameters, more than "
+        << "maxLayerAdvance = " << maxLayerAdvance_ << " in "
+        << this->coeffDict().name() << ". The gate widens with the step's "
+        << "advance and may be holding back sand still in flight: the "
+        << "chamber's shot took 376 g on steps of up to 0.30 diameters, "
+        << "398 g on 0.15 and 404 g on 0.075. Shorten deltaT: the advance "
+        << "is proportional to it (this step would have kept within at "
+        << deltaT*maxLayerAdvance_/advance << " s; faster sand needs "
+        << "less). Warned once" << endl;
 }
 
 
@@ -574,7 +630,10 @@ bool Foam::ShotSlotInjection<CloudType>::slotOccupied() const
     const scalar margin = 0.5*diameter_;
 
     // A new particle sits 0.5 d + its advance (at most the step's) below
-    // the slot plane: one closer than a diameter below it would overlap
+    // the slot plane: one closer than a diameter below it would overlap.
+    // (Taking the sand where it will be at the step's end instead lets the
+    // layers in closer: the stream under the slot packs and jams, 296 g
+    // a shot on 180 us steps and 388 g on 90 us, against 376 and 398 g.)
     const scalar reach = 1.5*diameter_ + max(distance1_ - distance0_, 0);
 
     bool occupied = false;

@@ -48,7 +48,15 @@ Description
     A layer waits while the sand below the slot has not moved on: when a
     particle's centre lies within 1.5 diameters of the slot plane (plus the
     step's advance) over the slot's cross-section, the new layer would be
-    placed into it. The shot's drive then runs ahead of what the chamber
+    placed into it. The step's advance widens the gate: on long steps it
+    also holds back layers still in free flight. Setting 1 of the chamber
+    (run/disamatic/README.md; its layers enter at up to 6.6 m/s) took
+    375.7 g on steps of 180 us, which moved a layer by up to 0.30 d, 398.3
+    g on steps of 90 us (0.15 d) and 404 g on 45 us. A step that moves a
+    layer by more than maxLayerAdvance diameters (default 0.2) and on
+    which the gate holds a layer gets a warning (once) naming
+    system/controlDict's deltaT and the step that keeps within it; the log
+    gives the largest advance of the shot so far. The shot's drive then runs ahead of what the chamber
     can take (the chamber full under the slot at the end of a shot, or
     the stream slowed in the slot), and the layers it would add are held
     back (heldLayers, kept over restarts) instead of injected overlapping;
@@ -83,6 +91,7 @@ Usage
         diameter        0.004;          // [m]
         spacing         0.0045;         // lattice spacing, > diameter [m]
         jitter          0.5;            // in [0, 1]
+        maxLayerAdvance 0.2;            // of the diameter, a step (default)
         seed            0;              // of the jitter (default 0)
         speed           table ((0 4) (0.3 4));   // [m/s]
 
@@ -187,6 +196,12 @@ private:
         //  moved on), taken off the progress
         scalar heldLayers_;
 
+        //- The largest a step has moved a layer, over the diameter (kept
+        //  over restarts), and the most allowed (maxLayerAdvance)
+        scalar largestAdvance_;
+        scalar maxLayerAdvance_;
+        bool warnedLongStep_;
+
 
     // Private Member Functions
 
@@ -205,6 +220,10 @@ private:
 
         //- Build the lattice of the slot cross-section
         void makeLattice();
+
+        //- The gate held a layer on a step whose advance (over the
+        //  diameter) is above maxLayerAdvance: warn, once
+        void warnLongStep(const scalar time1, const scalar advance);
 
         //- Whether a particle (any processor) lies where the next layer
         //  would be placed
