@@ -539,7 +539,16 @@ void Foam::GreenSandFast<CloudType>::advance
         << returnReduce(nReal_, sumOp<label>()) << " particles, "
         << returnReduce(label(nbr_.size()), sumOp<label>())
         << " listed pairs, " << rebuilds_ - rebuilds0 << " list rebuilds"
-        << (sameParticles ? " (list kept from the last step)" : "") << endl;
+        << (sameParticles ? " (list kept from the last step)" : "");
+    if (Pstream::parRun())
+    {
+        // The halo: images of other processors' particles held here, whose
+        // state crosses at every sub-step (the parallel runs' traffic)
+        Info<< ", " << returnReduce(label(x_.size()) - nReal_,
+                                    sumOp<label>())
+            << " images lent";
+    }
+    Info<< endl;
 }
 
 
