@@ -23,6 +23,11 @@ sphere hits a wall at v = 1 m/s.
   them in the sphere's lane, their apexes where the plane was): the same
   duration and overlap (the wall law at the contact point), so the lattice
   stands where it should.
+- The rough plane turning about its normal, its angular speed a table
+  whose integral is pi/4 by the impact and which is back to 0 then: the
+  lattice, turned by the integral, has a sphere in the lane, so the same
+  Hertz duration and overlap; unturned (the control) the lane meets no
+  lattice sphere head-on and the overlap along it is off by more than 10 %.
 """
 
 import math
@@ -33,9 +38,9 @@ WALL_X = 0.03   # the wall the single sphere hits (system/blockMeshDict)
 PLANE_X = 0.02985   # the analytic plane before it [m]
 
 
-def with_plane(case, speed, restitution, motion=None, x=PLANE_X):
-    """Add an analytic plane at x (normal -x) moving at speed in x (or with
-    the given motion entries)."""
+def with_plane(case, speed, restitution, motion=None, x=PLANE_X, y=0, z=0):
+    """Add an analytic plane through (x, y, z) (normal -x) moving at speed
+    in x (or with the given motion entries)."""
     props = case + '/constant/sandCloudProperties'
     with open(props) as f:
         text = f.read()
@@ -53,13 +58,13 @@ def with_plane(case, speed, restitution, motion=None, x=PLANE_X):
             plane
             {
                 shape   plane;
-                origin  (%g 0 0);
+                origin  (%r %r %r);
                 normal  (-1 0 0);
                 %s
             }
         }
     }
-""" % (x, motion), 1)
+""" % (x, y, z, motion), 1)
     with open(props, 'w') as f:
         f.write(text)
     V.set_entry(case, V.CLOUD, V.WALL + 'restitution', restitution)
@@ -171,6 +176,42 @@ def main():
             2.868*(mass**2/(R*Epw**2*v))**0.2, TOL)
     V.check('rough plane maximum overlap [m]', -gmin,
             (15*mass*v**2/(16*math.sqrt(R)*Epw))**0.4, TOL)
+
+    # A rough plane turning about its normal by a table of omega: the
+    # lattice is the angle's, the integral of omega. Its axis goes through
+    # a lattice point 2.5 sqrt(2) mm from the sphere's lane, so at rest no
+    # sphere of the lattice is in the lane (the nearest 1.04 mm off it) and
+    # turned by pi/4 one is: omega rises and falls back to 0 over the 40 us
+    # before the impact (50 us), its integral pi/4
+    V.header('Rough plane turned by a table of omega (its integral)')
+    yl, zl = 0.0075, 0.005                  # the wall sphere's lane
+    axis = (yl, zl - 0.0025*math.sqrt(2))
+    peak = (math.pi/4)/(0.5*4e-5)
+    results = {}
+    for label, turn in (('turned by pi/4', True), ('at rest', False)):
+        case = V.clone('normalImpact', 'normalImpact-turning-%s'
+                       % ('pi4' if turn else 'rest'))
+        rotation = ('rotation { origin (%r %r %r); axis (-1 0 0); start 0; '
+                    'omega table ((0 0) (2e-5 %r) (4e-5 0)); }'
+                    % (PLANE_X + Rs, axis[0], axis[1], peak)) if turn else ''
+        with_plane(case, 0, 1.0, x=PLANE_X + Rs, y=axis[0], z=axis[1],
+                   motion='roughness { diameter %g; spacing 0.0025; } %s'
+                   % (2*Rs, rotation))
+        V.run(case)
+        R, lane, loads = plane_lane(case, 0)
+        results[label] = V.contact_interval([h[0] for h in lane],
+                                            [h[1] for h in lane])
+    t0, t1, gmin = results['turned by pi/4']
+    V.check('turned rough plane contact duration [s]', t1 - t0,
+            2.868*(mass**2/(R*Epw**2*v))**0.2, TOL)
+    V.check('turned rough plane maximum overlap [m]', -gmin,
+            (15*mass*v**2/(16*math.sqrt(R)*Epw))**0.4, TOL)
+    # The control: unturned, the sphere meets a lattice sphere off its lane
+    # (or none), and its overlap along the lane differs by far more
+    t0, t1, gmin = results['at rest']
+    V.bound('unturned rough plane: overlap along the lane / Hertz',
+            abs(-gmin/(15*mass*v**2/(16*math.sqrt(R)*Epw))**0.4 - 1),
+            lower=0.1)
 
     V.finish()
 

@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "testerWall.H"
+#include "TableBase.H"
 
 // * * * * * * * * * * * * * * * * Local Functions  * * * * * * * * * * * * * //
 
@@ -351,6 +352,40 @@ Foam::label Foam::testerWall::sites
 }
 
 
+Foam::scalar Foam::testerWall::integrateOmega
+(
+    const scalar t0,
+    const scalar t1
+) const
+{
+    const auto* table =
+        dynamic_cast<const Function1Types::TableBase<scalar>*>(&omega_());
+    if (!table)
+    {
+        return omega_->integrate(t0, t1);
+    }
+    // Beyond its points a table holds its end values (its default
+    // outOfBounds clamp), where v1912 cannot integrate it
+    const scalarField xs(table->x());
+    const scalar a = xs.first(), b = xs.last();
+    scalar sum = 0;
+    if (t0 < a)
+    {
+        sum += omega_->value(a)*(min(t1, a) - t0);
+    }
+    const scalar lo = max(t0, a), hi = min(t1, b);
+    if (hi > lo)
+    {
+        sum += omega_->integrate(lo, hi);
+    }
+    if (t1 > b)
+    {
+        sum += omega_->value(b)*(t1 - max(t0, b));
+    }
+    return sum;
+}
+
+
 const Foam::testerWall::rotationState& Foam::testerWall::rotationAt
 (
     const scalar t
@@ -362,7 +397,7 @@ const Foam::testerWall::rotationState& Foam::testerWall::rotationAt
         if (rotates_ && t > rotationStart_)
         {
             omega = omega_->value(t);
-            angle = omega_->integrate(rotationStart_, t);
+            angle = integrateOmega(rotationStart_, t);
         }
         rotation_ = {t, omega, cos(angle), sin(angle)};
     }

@@ -37,7 +37,8 @@ Description
       surface stays in place and only its velocity changes; omega [rad/s]
       is a Function1 of time (a constant, or e.g. a table that stops the
       ring between the ring shear test's pre-shear and its shear to
-      failure), the angle its integral from start;
+      failure; beyond its points a table holds its end values), the angle
+      its integral from start;
     - servo (plane)  { load table (...); maxSpeed 0.01; approachSpeed 0.1;
                          start 0.1; gain 0.008; integralTime 0.02; }
       moves the plane along its normal so that the normal load of the sand
@@ -185,6 +186,9 @@ private:
 
         //- The wall's surface velocity at x, time t
         vector velocityAt(const point& x, const scalar t) const;
+
+        //- The integral of omega from t0 to t1 [rad]
+        scalar integrateOmega(const scalar t0, const scalar t1) const;
 
         //- The angular speed and the angle turned by time t (cached)
         const rotationState& rotationAt(const scalar t) const;
