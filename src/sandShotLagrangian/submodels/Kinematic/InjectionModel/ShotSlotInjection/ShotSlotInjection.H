@@ -56,7 +56,8 @@ Description
     layer by more than maxLayerAdvance diameters (default 0.2) and on
     which the gate holds a layer gets a warning (once) naming
     system/controlDict's deltaT and the step that keeps within it; the log
-    gives the largest advance of the shot so far. The shot's drive then runs ahead of what the chamber
+    gives the largest advance of the shot so far.
+    The shot's drive then runs ahead of what the chamber
     can take (the chamber full under the slot at the end of a shot, or
     the stream slowed in the slot), and the layers it would add are held
     back (heldLayers, kept over restarts) instead of injected overlapping;
