@@ -47,6 +47,7 @@ set(contactTests
     unit/cohesionTest.C
     unit/mindlinTangentialTest.C
     unit/constantTorqueRollingTest.C
+    unit/elasticPlasticRollingTest.C
     unit/greenSandContactTest.C
     unit/frictionLoadTest.C
     unit/impactTest.C

@@ -26,7 +26,9 @@ using namespace contactTest;
 // random touching pairs of unequal grains: overlaps from 1e-8 to 2 % of the
 // radius, velocities of mm/s and spins of rad/s, histories from none to
 // twice the contact's slip length (so that the Coulomb cap acts in some and
-// not in others), rolling on (spin in the tangent plane or whole) and off. The
+// not in others), rolling on (spin in the tangent plane or whole, the
+// constant torque or the spring with torques from none to twice its cap)
+// and off. The
 // two differ only where the compiler fuses or orders a multiply-add
 // differently: 1e-12 of each quantity's largest magnitude over the sample
 // (a wrong term, a wrong sign or a missed cap is of order 1).
@@ -44,8 +46,8 @@ void expectBatchMatchesScalar(const contactParameters& p, unsigned seed)
 
     contactBatch<n> b;
     contactForces scalar[n];
-    vec3 scalarHistory[n];
-    int slipping = 0;
+    vec3 scalarHistory[n], scalarRolling[n];
+    int slipping = 0, rollingCapped = 0;
     for (int c = 0; c < n; ++c)
     {
         const double Ri = grainR*(1 + 0.5*unitRandom(random));
@@ -73,15 +75,28 @@ void expectBatchMatchesScalar(const contactParameters& p, unsigned seed)
           ? vec3()
           : (slip*(1 + unitRandom(random)))*unit(t - dot(t, n0)*n0);
 
+        // The rolling spring's torque, in the tangent plane, about its cap
+        const double rollingCap =
+            p.rollingResistance*g.effectiveRadius
+           *frictionLoad(p, hertzNormal(g, p), constantCohesion(g, p));
+        const vec3 tr = randomVector(1);
+        // (the constant torque is given none: it must write none)
+        vec3 rolling =
+            c % 7 == 0 || !rollingSpring(p)
+          ? vec3()
+          : (rollingCap*(1 + unitRandom(random)))*unit(tr - dot(tr, n0)*n0);
+
         b.set
         (
             c, i.position - j.position, i.velocity - j.velocity, i.omega,
-            j.omega, Ri, Rj, k, history
+            j.omega, Ri, Rj, k, history, rolling
         );
 
         const vec3 before = history;
-        scalar[c] = greenSandContact(g, p, history, dt);
+        scalar[c] = greenSandContact(g, p, history, rolling, dt);
         scalarHistory[c] = history;
+        scalarRolling[c] = rolling;
+        rollingCapped += mag(rolling) > (1 - 1e-12)*rollingCap;
         const vec3 elastic = before + dt*g.tangentialVelocity;
         slipping += mag(history - elastic) > 1e-6*mag(elastic);
     }
@@ -98,7 +113,8 @@ void expectBatchMatchesScalar(const contactParameters& p, unsigned seed)
     const double tiMax = largest([&](int c) { return scalar[c].torqueOnI; });
     const double tjMax = largest([&](int c) { return scalar[c].torqueOnJ; });
     const double hMax = largest([&](int c) { return scalarHistory[c]; });
-    double fErr = 0, tiErr = 0, tjErr = 0, hErr = 0;
+    const double mMax = largest([&](int c) { return scalarRolling[c]; });
+    double fErr = 0, tiErr = 0, tjErr = 0, hErr = 0, mErr = 0;
     for (int c = 0; c < n; ++c)
     {
         fErr = std::max(fErr,
@@ -108,11 +124,18 @@ void expectBatchMatchesScalar(const contactParameters& p, unsigned seed)
         tjErr = std::max(tjErr,
             mag(scalar[c].torqueOnJ - b.torqueOnJ(c))/tjMax);
         hErr = std::max(hErr, mag(scalarHistory[c] - b.history(c))/hMax);
+        if (mMax > 0)
+        {
+            mErr = std::max(mErr,
+                mag(scalarRolling[c] - b.rollingHistory(c))/mMax);
+        }
     }
     std::cout
         << "[ measured ] batch against scalar (" << slipping << " of " << n
         << " slipping): force " << fErr << ", torque i " << tiErr
-        << ", torque j " << tjErr << ", history " << hErr << std::endl;
+        << ", torque j " << tjErr << ", history " << hErr
+        << ", rolling history " << mErr << " (" << rollingCapped
+        << " at the rolling cap)" << std::endl;
 
     // The sample holds both regimes, or it tests one only
     EXPECT_GT(slipping, n/10);
@@ -121,6 +144,18 @@ void expectBatchMatchesScalar(const contactParameters& p, unsigned seed)
     EXPECT_LE(tiErr, 1e-12);
     EXPECT_LE(tjErr, 1e-12);
     EXPECT_LE(hErr, 1e-12);
+    EXPECT_LE(mErr, 1e-12);
+    if (rollingSpring(p))
+    {
+        // The spring's two regimes, as the friction's
+        EXPECT_GT(rollingCapped, n/10);
+        EXPECT_LT(rollingCapped, n - n/10);
+    }
+    else
+    {
+        // The constant torque writes no history
+        EXPECT_EQ(mMax, 0);
+    }
 }
 
 TEST(GreenSandContactBatch, MatchesScalarWithCohesionAndRolling)
@@ -133,6 +168,13 @@ TEST(GreenSandContactBatch, MatchesScalarWithTangentialRollingOnly)
     contactParameters p = makeParameters(0.3, 0.6, 0.3, 0.5);
     p.rollingSpinTangential = true;
     expectBatchMatchesScalar(p, 2);
+}
+
+TEST(GreenSandContactBatch, MatchesScalarWithRollingSpring)
+{
+    contactParameters p = makeParameters(0.3, 0.6, 0.3, 0.5);
+    p.rollingModel = rollingResistanceModel::elasticPlastic;
+    expectBatchMatchesScalar(p, 4);
 }
 
 TEST(GreenSandContactBatch, MatchesScalarWithoutRollingOrCohesion)

@@ -83,7 +83,8 @@ namespace
         b.set
         (
             0, i.position - j.position, i.velocity - j.velocity, i.omega,
-            j.omega, i.radius, j.radius, pairConstantsOf(i, j), history
+            j.omega, i.radius, j.radius, pairConstantsOf(i, j), history,
+            vec3()
         );
         greenSandContactBatch(b, p, dt, 1);
         history = b.history(0);

@@ -6,7 +6,10 @@ On the normalImpact case:
 - a negative, an out-of-range and a missing coefficient, and a malformed
   value (the contact law's and the coarse-grained drag's grainDiameter),
   each stop sandShotFoam with a FOAM FATAL (IO) ERROR whose text
-  names the keyword and constant/sandCloudProperties;
+  names the keyword and constant/sandCloudProperties; so do an unknown
+  rollingSpin, frictionLoad or rollingModel, and the rolling spring asked
+  to resist the twist (rollingSpin relative with rollingModel
+  elasticPlastic);
 - a particle density (constantProperties rho0) that is not positive stops
   naming rho0; an overlap warning ratio out of (0, 1) names overlapWarning;
 - a particle wider than maxInteractionDistance stops naming the entry, on
@@ -92,6 +95,20 @@ def main():
                                                 V.PAIR + 'frictionLoad',
                                                 '-add', 'total'),
                  ['frictionLoad', 'total', where, 'greenSandPairCoeffs'])
+    expect_error('unknown rolling model',
+                 lambda case: V.foam_dictionary(case, V.CLOUD,
+                                                V.PAIR + 'rollingModel',
+                                                '-add', 'epsd'),
+                 ['rollingModel', 'epsd', where, 'greenSandPairCoeffs'])
+
+    def spring_with_twist(case):
+        V.foam_dictionary(case, V.CLOUD, V.WALL + 'rollingModel', '-add',
+                          'elasticPlastic')
+        V.foam_dictionary(case, V.CLOUD, V.WALL + 'rollingSpin', '-add',
+                          'relative')
+    expect_error('rolling spring against the twist', spring_with_twist,
+                 ['rollingSpin relative', 'elasticPlastic', where,
+                  'greenSandWallCoeffs'])
 
     # PairCollision's reach: the 2 mm spheres against 1 mm
     def paired(case, entry, value):

@@ -17,7 +17,10 @@ Description
         rollingResistance  mu_r  [-]      >= 0
         cohesionEnergy     W     [J/m^2]  >= 0
 
-    and two model choices: rollingSpin, which spin the rolling torque
+    and three model choices: rollingModel, the rolling resistance,
+    constantTorque (Hovad et al. 2017, eq. 4; constantTorqueRolling.H, the
+    default) or elasticPlastic (a spring capped at the same torque, which
+    holds a moment at rest; elasticPlasticRolling.H); rollingSpin, which spin the rolling torque
     opposes, the relative spin w_i - w_j (relative, Hovad et al. 2017, eq. 4,
     the default) or only its part normal to the contact normal (tangential:
     no torque against twisting, as LIGGGHTS' rolling_friction cdt); and
@@ -59,6 +62,14 @@ enum class frictionLoadModel
     net         // |F_n| = |F_Hertz - F_c|
 };
 
+//- The rolling resistance (constantTorqueRolling.H, elasticPlasticRolling.H)
+enum class rollingResistanceModel
+{
+    constantTorque,   // -(w/|w|) mu_r R L, stopped at w = 0
+    elasticPlastic    // a spring k_r = K_t R^2 capped at mu_r R L
+};
+
+
 //- Elastic constants of one material (particle or wall)
 struct materialCoefficients
 {
@@ -75,6 +86,8 @@ struct contactCoefficients
     double cohesionEnergy = 0;
     bool rollingSpinTangential = false;  // rollingSpin tangential
     frictionLoadModel frictionLoad = frictionLoadModel::adhesive;
+    rollingResistanceModel rollingModel =
+        rollingResistanceModel::constantTorque;
 };
 
 
@@ -149,6 +162,8 @@ struct contactParameters
     double cohesionEnergy = 0;           // W
     bool rollingSpinTangential = false;  // oppose w_rel without twist
     frictionLoadModel frictionLoad = frictionLoadModel::adhesive;
+    rollingResistanceModel rollingModel =
+        rollingResistanceModel::constantTorque;
 
     // Derived once here, not per contact (the kernel's square roots):
     // N_n = normalDampingFactor sqrt(m* sqrt(R* delta)),
@@ -156,6 +171,14 @@ struct contactParameters
     double normalDampingFactor = 0;      // 2 sqrt(5/6) beta sqrt(2 E*)
     double tangentialDampingFactor = 0;  // 2 sqrt(5/6) beta sqrt(8 G*)
 };
+
+
+//- Whether the contact type's rolling resistance is the spring, which
+//  keeps a rolling history per contact
+inline bool rollingSpring(const contactParameters& p)
+{
+    return p.rollingModel == rollingResistanceModel::elasticPlastic;
+}
 
 
 //- Combine two materials and the contact coefficients
@@ -188,6 +211,7 @@ inline contactParameters makeContactParameters
     p.cohesionEnergy = c.cohesionEnergy;
     p.rollingSpinTangential = c.rollingSpinTangential;
     p.frictionLoad = c.frictionLoad;
+    p.rollingModel = c.rollingModel;
 
     const double dampingScale = 2*std::sqrt(5.0/6.0)*p.dampingRatio;
     p.normalDampingFactor =

@@ -58,6 +58,22 @@ struct contactGeometry
 };
 
 
+//- A contact history (a tangential stretch, a rolling torque) kept from the
+//  last step, turned into the tangent plane of normal n at its old length
+//  (the contact plane turns as the bodies roll round each other).
+//  Branch-free: selections, safe operands
+inline vec3 rotatedIntoTangentPlane(const vec3& history, const vec3& n)
+{
+    const double oldMagSqr = dot(history, history);
+    vec3 v = history - dot(history, n)*n;
+    const double newMagSqr = dot(v, v);
+    const double rescale =
+        std::sqrt(oldMagSqr/(newMagSqr > 0 ? newMagSqr : 1.0));
+    v *= oldMagSqr > 0 ? (newMagSqr > 0 ? rescale : 1.0) : 0.0;
+    return v;
+}
+
+
 //- The two square roots the normal and tangential parts share
 struct contactScales
 {

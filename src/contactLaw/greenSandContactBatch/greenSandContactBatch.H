@@ -25,7 +25,7 @@ Description
     (validation/unit/contactBatchTest.C, GreenSandContactBatch.*).
 
     The caller gives only touching pairs (0 < |r_i - r_j| < R_i + R_j); it
-    clears the history of the others, as greenSandContact does.
+    clears the histories of the others, as greenSandContact does.
 
 \*---------------------------------------------------------------------------*/
 
@@ -50,8 +50,10 @@ struct contactBatch
     double effectiveRadius[Size], effectiveMass[Size];
     double minRadius[Size], inverseInertiaSum[Size];
 
-    // In and out: the tangential history
+    // In and out: the tangential history and the rolling spring's torque
+    // (rollingModel elasticPlastic; unread otherwise)
     double hx[Size], hy[Size], hz[Size];
+    double mx[Size], my[Size], mz[Size];
 
     // Out: force on i, torques on i and j, overlap over the smaller radius
     double fx[Size], fy[Size], fz[Size];
@@ -60,7 +62,7 @@ struct contactBatch
     double overlapRatio[Size];
 
     //- Contact c: r_i - r_j, v_i - v_j, the spins, the radii, the pair's
-    //  constants and its tangential history
+    //  constants and its histories
     void set
     (
         const int c,
@@ -71,7 +73,8 @@ struct contactBatch
         const double Ri,
         const double Rj,
         const pairConstants& k,
-        const vec3& history
+        const vec3& history,
+        const vec3& rollingHistory
     )
     {
         rx[c] = r.x; ry[c] = r.y; rz[c] = r.z;
@@ -85,10 +88,17 @@ struct contactBatch
         minRadius[c] = k.minRadius;
         inverseInertiaSum[c] = k.inverseInertiaSum;
         hx[c] = history.x; hy[c] = history.y; hz[c] = history.z;
+        mx[c] = rollingHistory.x;
+        my[c] = rollingHistory.y;
+        mz[c] = rollingHistory.z;
     }
 
     // Contact c's results
     vec3 history(const int c) const { return vec3(hx[c], hy[c], hz[c]); }
+    vec3 rollingHistory(const int c) const
+    {
+        return vec3(mx[c], my[c], mz[c]);
+    }
     vec3 forceOnI(const int c) const { return vec3(fx[c], fy[c], fz[c]); }
     vec3 torqueOnI(const int c) const
     {
@@ -101,9 +111,10 @@ struct contactBatch
 };
 
 
-//- The law for the first m contacts of the block
-template<int Size>
-inline void greenSandContactBatch
+//- The law for the first m contacts of the block, the rolling model a
+//  template argument so that the loop holds no test
+template<bool RollingSpring, int Size>
+inline void greenSandContactBatchLoop
 (
     contactBatch<Size>& b,
     const contactParameters& p,
@@ -129,9 +140,12 @@ inline void greenSandContactBatch
         );
 
         vec3 xi(b.hx[c], b.hy[c], b.hz[c]);
-        const contactForces f = greenSandContactTouching(g, p, xi, dt);
+        vec3 M(b.mx[c], b.my[c], b.mz[c]);
+        const contactForces f =
+            greenSandContactTouching<RollingSpring>(g, p, xi, M, dt);
 
         b.hx[c] = xi.x; b.hy[c] = xi.y; b.hz[c] = xi.z;
+        b.mx[c] = M.x; b.my[c] = M.y; b.mz[c] = M.z;
         b.fx[c] = f.forceOnI.x; b.fy[c] = f.forceOnI.y; b.fz[c] = f.forceOnI.z;
         b.tix[c] = f.torqueOnI.x;
         b.tiy[c] = f.torqueOnI.y;
@@ -142,6 +156,28 @@ inline void greenSandContactBatch
         b.overlapRatio[c] = g.overlap/k.minRadius;
     }
 }
+
+
+//- The law for the first m contacts of the block
+template<int Size>
+inline void greenSandContactBatch
+(
+    contactBatch<Size>& b,
+    const contactParameters& p,
+    const double dt,
+    const int m
+)
+{
+    if (rollingSpring(p))
+    {
+        greenSandContactBatchLoop<true>(b, p, dt, m);
+    }
+    else
+    {
+        greenSandContactBatchLoop<false>(b, p, dt, m);
+    }
+}
+
 
 } // End namespace contactLaw
 

@@ -47,13 +47,7 @@ inline vec3 mindlinTangential
     const contactScales& s
 )
 {
-    // The old history rotated into the tangent plane at its old length
-    const double oldMagSqr = dot(history, history);
-    vec3 xi = history - dot(history, g.normal)*g.normal;
-    const double newMagSqr = dot(xi, xi);
-    const double rescale =
-        std::sqrt(oldMagSqr/(newMagSqr > 0 ? newMagSqr : 1.0));
-    xi *= oldMagSqr > 0 ? (newMagSqr > 0 ? rescale : 1.0) : 0.0;
+    vec3 xi = rotatedIntoTangentPlane(history, g.normal);
     xi += dt*g.tangentialVelocity;
 
     const double stiffness = 8*p.effectiveShearModulus*s.sqrtRadiusOverlap;

@@ -90,6 +90,36 @@ contactLaw::contactCoefficients Foam::greenSandCoefficients::readContact
         load == "net"
       ? contactLaw::frictionLoadModel::net
       : contactLaw::frictionLoadModel::adhesive;
+
+    // Model choice: the rolling resistance's law
+    const word rolling =
+        dict.getOrDefault<word>
+        (
+            "rollingModel", "constantTorque", keyType::LITERAL
+        );
+    if (rolling != "constantTorque" && rolling != "elasticPlastic")
+    {
+        FatalIOErrorInFunction(dict)
+            << "rollingModel " << rolling << " in dictionary " << dict.name()
+            << " is neither constantTorque (-(w/|w|) mu_r R L, the default)"
+            << " nor elasticPlastic (a spring k_r = K_t R^2 capped at"
+            << " mu_r R L)" << nl << exit(FatalIOError);
+    }
+    if (rolling == "elasticPlastic")
+    {
+        // The spring turns with the tangent plane: it resists rolling only
+        if (spin == "relative" && dict.found("rollingSpin", keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(dict)
+                << "rollingSpin relative in dictionary " << dict.name()
+                << " with rollingModel elasticPlastic: the spring resists"
+                << " the rolling (the spin without its twist about the"
+                << " contact normal) only; remove rollingSpin or set it"
+                << " tangential" << nl << exit(FatalIOError);
+        }
+        c.rollingModel = contactLaw::rollingResistanceModel::elasticPlastic;
+        c.rollingSpinTangential = true;
+    }
     return c;
 }
 
@@ -105,6 +135,7 @@ void Foam::greenSandCoefficients::report
         << p.effectiveShearModulus << " Pa, damping ratio = "
         << p.dampingRatio << ", mu_s = " << p.staticFriction
         << ", mu_r = " << p.rollingResistance
+        << (contactLaw::rollingSpring(p) ? " (elasticPlastic spring)" : "")
         << (p.rollingSpinTangential ? " (against the tangential spin)" : "")
         << ", W = " << p.cohesionEnergy << " J/m^2, frictionLoad "
         << (p.frictionLoad == contactLaw::frictionLoadModel::net

@@ -25,9 +25,9 @@ Description
       - the sub-steps run on the arrays (velocity Verlet as OpenFOAM's
         CollidingCloud: half kick, drift, contact forces, half kick), with a
         Verlet neighbour list on a uniform grid (rebuilt when a particle has
-        moved half the skin) that keeps each pair's tangential history in
-        the list itself, so no record is searched per pair; the wall faces
-        are binned once and each particle keeps its candidate faces from the
+        moved half the skin) that keeps each pair's histories (tangential
+        and, with rollingModel elasticPlastic, rolling) in the list itself,
+        so no record is searched per pair; the wall faces are binned once and each particle keeps its candidate faces from the
         last rebuild; flat and sharp wall sites are classified as
         OpenFOAM's PairCollision does and evaluated by greenSandWall, which
         also touches the walls given by formula (analyticWalls);
@@ -83,6 +83,7 @@ SourceFiles
 #include "GreenSandWall.H"
 #include "contactGeometry.H"
 #include "greenSandContactBatch.H"
+#include "collisionHistories.H"
 
 #include <cstdint>
 #include <unordered_map>
@@ -229,10 +230,11 @@ private:
             std::vector<vector> aCoupled_, aNonCoupled_, dUTrans_;
             std::vector<double> bCoupled_, massEff_;
 
-            // Verlet half list (j > i) with each pair's tangential history
-            // and its constants (effective radius, mass, inertia)
+            // Verlet half list (j > i) with each pair's tangential history,
+            // its rolling spring's torque (empty without the spring) and
+            // its constants (effective radius, mass, inertia)
             std::vector<label> nbrStart_, nbr_;
-            std::vector<contactLaw::vec3> history_;
+            std::vector<contactLaw::vec3> history_, rollingHistory_;
             std::vector<contactLaw::pairConstants> pairConstants_;
 
             // Candidate wall faces of each particle at the last rebuild,
@@ -326,7 +328,8 @@ private:
 
         //- The histories of particle i's new row from source: its records,
         //  this fluid step's list (by identity) or the last step's (by
-        //  origProc and origId, the pair listed from either end)
+        //  origProc and origId, the pair listed from either end); the
+        //  rolling ones too when rollingHistory is not empty
         void carryHistories
         (
             const label i,
@@ -335,7 +338,8 @@ private:
             const std::vector<label>& nbr,
             const std::vector<int64_t>& oldIdentity,
             const std::unordered_map<uint64_t, label>& lastRow,
-            std::vector<contactLaw::vec3>& history
+            std::vector<contactLaw::vec3>& history,
+            std::vector<contactLaw::vec3>& rollingHistory
         ) const;
 
         //- Each listed pair's constants (effective radius, mass, inertia)
@@ -433,8 +437,8 @@ private:
             return wallTouched_[i] >= s;
         }
 
-        //- Write the pair histories to the parcels' records (write times
-        //  only), and refresh the records as a pairCollision step does
+        //- Write the pair histories (and rolling ones) to the parcels'
+        //  records (write times only), and refresh the records as a pairCollision step does
         //  (all at a write time, else those a wall touched in the last two
         //  of the nSub sub-steps)
         void writeRecords(const bool pairHistories, const label nSub);

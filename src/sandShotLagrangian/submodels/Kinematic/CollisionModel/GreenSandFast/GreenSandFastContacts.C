@@ -56,6 +56,7 @@ void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
     label firstOf[contactBatchSize];
     int m = 0;
     contactOverlap& overlap = pair_.overlap();
+    const bool rolling = contactLaw::rollingSpring(params);
 
     auto flush = [&]()
     {
@@ -67,6 +68,10 @@ void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
             const label i = firstOf[c];
             const label j = nbr_[k];
             history_[k] = batch.history(c);
+            if (rolling)
+            {
+                rollingHistory_[k] = batch.rollingHistory(c);
+            }
             const vec3 force = batch.forceOnI(c);
             F_[i] = F_[i] + force;
             T_[i] = T_[i] + batch.torqueOnI(c);
@@ -102,13 +107,17 @@ void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
             if (dSqr >= touch*touch || dSqr <= 0)
             {
                 history_[k] = vec3();
+                if (rolling)
+                {
+                    rollingHistory_[k] = vec3();
+                }
                 continue;
             }
 
             batch.set
             (
                 m, d, Ui - U_[j], Wi, W_[j], ri, r_[j], pairConstants_[k],
-                history_[k]
+                history_[k], rolling ? rollingHistory_[k] : vec3()
             );
             pairOf[m] = k;
             firstOf[m] = i;
@@ -375,13 +384,20 @@ void Foam::GreenSandFast<CloudType>::writeRecords
 )
 {
     const label n = nReal_;
+    const bool rolling = !rollingHistory_.empty();
+    auto isZero = [](const contactLaw::vec3& v)
+    {
+        return v.x == 0 && v.y == 0 && v.z == 0;
+    };
     for (label i = 0; pairHistories && i < n; ++i)
     {
         parcelType& pi = *parcels_[i];
         for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
         {
             const contactLaw::vec3& h = history_[k];
-            if (h.x == 0 && h.y == 0 && h.z == 0)
+            const contactLaw::vec3 hr =
+                rolling ? rollingHistory_[k] : contactLaw::vec3();
+            if (isZero(h) && isZero(hr))
             {
                 continue;
             }
@@ -391,6 +407,13 @@ void Foam::GreenSandFast<CloudType>::writeRecords
                 origProc_[j],
                 origId_[j]
             ).collisionData() = toFoam(h);
+            if (rolling)
+            {
+                collisionHistories::pairRolling
+                (
+                    pi.collisionRecords(), origProc_[j], origId_[j]
+                ) = toFoam(hr);
+            }
             if (j >= n)
             {
                 // With an image: its particle keeps its own pair's record
@@ -402,6 +425,13 @@ void Foam::GreenSandFast<CloudType>::writeRecords
                 pi.origProc(),
                 pi.origId()
             ).collisionData() = -toFoam(h);
+            if (rolling)
+            {
+                collisionHistories::pairRolling
+                (
+                    pj.collisionRecords(), pi.origProc(), pi.origId()
+                ) = -toFoam(hr);
+            }
         }
     }
 

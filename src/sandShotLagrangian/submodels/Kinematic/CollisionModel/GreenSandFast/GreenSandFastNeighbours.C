@@ -64,6 +64,8 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     // pair, so a pair with no history carried over keeps its zero)
     std::vector<label> nbr(nbr_.size() + label(x_.size()) + 9*grid.rowMax);
     std::vector<contactLaw::vec3> history(nbr.size());
+    const bool rolling = contactLaw::rollingSpring(pair_.parameters());
+    std::vector<contactLaw::vec3> rollingHistory(rolling ? nbr.size() : 0);
     label nPairs = 0;
 
     for (label i = 0; i < nReal_; ++i)
@@ -72,21 +74,25 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
         {
             nbr.resize(2*nbr.size() + 9*grid.rowMax);
             history.resize(nbr.size());
+            rollingHistory.resize(rolling ? nbr.size() : 0);
         }
         listCandidates(i, grid, nbr, nPairs);
         start[i + 1] = nPairs;
 
         carryHistories
         (
-            i, source, start, nbr, oldIdentity, lastRow, history
+            i, source, start, nbr, oldIdentity, lastRow, history,
+            rollingHistory
         );
     }
 
     nbr.resize(nPairs);
     history.resize(nPairs);
+    rollingHistory.resize(rolling ? nPairs : 0);
     nbrStart_.swap(start);
     nbr_.swap(nbr);
     history_.swap(history);
+    rollingHistory_.swap(rollingHistory);
 
     updatePairConstants();
 
@@ -242,10 +248,16 @@ void Foam::GreenSandFast<CloudType>::carryHistories
     const std::vector<label>& nbr,
     const std::vector<int64_t>& oldIdentity,
     const std::unordered_map<uint64_t, label>& lastRow,
-    std::vector<contactLaw::vec3>& history
+    std::vector<contactLaw::vec3>& history,
+    std::vector<contactLaw::vec3>& rollingHistory
 ) const
 {
     using contactLaw::vec3;
+
+    // The last lists' rolling torques exist when the spring is on now and
+    // was on then (a restart from the constant torque starts them at zero)
+    const bool rolling =
+        !rollingHistory.empty() && rollingHistory_.size() == history_.size();
 
     // The rows are short: the search is per rebuild, not per pair and
     // sub-step
@@ -259,14 +271,22 @@ void Foam::GreenSandFast<CloudType>::carryHistories
                 const label j = nbr[k];
                 for (const auto& rec : records)
                 {
-                    if
-                    (
-                        rec.origIdOfOther() == origId_[j]
-                     && rec.origProcOfOther() == origProc_[j]
-                    )
+                    if (rec.origIdOfOther() != origId_[j])
+                    {
+                        continue;
+                    }
+                    const label proc = rec.origProcOfOther();
+                    if (proc == origProc_[j])
                     {
                         history[k] = toContact(rec.collisionData());
-                        break;
+                    }
+                    else if
+                    (
+                        !rollingHistory.empty()
+                     && proc == origProc_[j] + collisionHistories::rollingProcOffset
+                    )
+                    {
+                        rollingHistory[k] = toContact(rec.collisionData());
                     }
                 }
             }
@@ -281,6 +301,10 @@ void Foam::GreenSandFast<CloudType>::carryHistories
                 if (oldIdentity[nbr_[q]] == identity_[nbr[k]])
                 {
                     history[k] = history_[q];
+                    if (rolling)
+                    {
+                        rollingHistory[k] = rollingHistory_[q];
+                    }
                     break;
                 }
             }
@@ -291,7 +315,8 @@ void Foam::GreenSandFast<CloudType>::carryHistories
         // The pair was listed from either end (a particle that came in
         // from another processor is numbered after those already here;
         // an image goes by its particle's origProc and origId)
-        auto lastHistory = [&](const label a, const label b, vec3& h)
+        auto lastHistory =
+            [&](const label a, const label b, vec3& h, vec3& hr)
         {
             const auto iter =
                 lastRow.find(identityKey(origProc_[a], origId_[a]));
@@ -307,6 +332,7 @@ void Foam::GreenSandFast<CloudType>::carryHistories
                 )
                 {
                     h = history_[q];
+                    hr = rolling ? rollingHistory_[q] : vec3();
                     return true;
                 }
             }
@@ -315,14 +341,16 @@ void Foam::GreenSandFast<CloudType>::carryHistories
         for (label k = start[i]; k < start[i + 1]; ++k)
         {
             const label j = nbr[k];
-            vec3 h;
-            if (lastHistory(i, j, h))
+            vec3 h, hr;
+            if (lastHistory(i, j, h, hr))
             {
                 history[k] = h;
+                if (rolling) rollingHistory[k] = hr;
             }
-            else if (lastHistory(j, i, h))
+            else if (lastHistory(j, i, h, hr))
             {
                 history[k] = -h;
+                if (rolling) rollingHistory[k] = -hr;
             }
         }
     }

@@ -7,6 +7,7 @@
 #include "greenSandCoefficients.H"
 #include "greenSandContact.H"
 #include "contactLawConversion.H"
+#include "collisionHistories.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -197,6 +198,27 @@ void Foam::GreenSandPair<CloudType>::evaluatePair
         return;
     }
 
+    // The rolling spring's torque on A, -it on B (collisionHistories.H)
+    const bool rolling = contactLaw::rollingSpring(params_);
+    contactLaw::vec3 rollingHistory;
+    // Read (and created) before the tangential records are taken: an
+    // appended record may move the list the references point into
+    if (rolling)
+    {
+        collisionHistories::pairRolling
+        (
+            pB.collisionRecords(), pA.origProc(), pA.origId()
+        );
+        rollingHistory =
+            toContact
+            (
+                collisionHistories::pairRolling
+                (
+                    pA.collisionRecords(), pB.origProc(), pB.origId()
+                )
+            );
+    }
+
     vector& historyA =
         pA.collisionRecords().matchPairRecord
         (
@@ -219,12 +241,24 @@ void Foam::GreenSandPair<CloudType>::evaluatePair
             g,
             params_,
             history,
+            rollingHistory,
             this->owner().mesh().time().deltaTValue()
         );
 
     historyA = toFoam(history);
     overlap_.add(g.overlap/g.minRadius);
     historyB = -historyA;
+    if (rolling)
+    {
+        collisionHistories::pairRolling
+        (
+            pA.collisionRecords(), pB.origProc(), pB.origId()
+        ) = toFoam(rollingHistory);
+        collisionHistories::pairRolling
+        (
+            pB.collisionRecords(), pA.origProc(), pA.origId()
+        ) = -toFoam(rollingHistory);
+    }
 
     const scalar ramp = this->forceCoeff(pA, pB);
 

@@ -7,6 +7,7 @@
 #include "greenSandCoefficients.H"
 #include "greenSandContact.H"
 #include "contactLawConversion.H"
+#include "collisionHistories.H"
 #include "ventSettings.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
@@ -80,19 +81,29 @@ bool Foam::GreenSandWall<CloudType>::touch
         return false;
     }
 
+    vector* rollingRecord;
     vector& record =
-        p.collisionRecords().matchWallRecord
+        collisionHistories::wallHistories
         (
+            p.collisionRecords(),
             site - toFoam(b.position),
-            b.radius
-        ).collisionData();
+            b.radius,
+            contactLaw::rollingSpring(params),
+            rollingRecord
+        );
 
     contactLaw::vec3 history = toContact(record);
+    contactLaw::vec3 rollingHistory =
+        rollingRecord ? toContact(*rollingRecord) : contactLaw::vec3();
 
     const contactLaw::contactForces f =
-        contactLaw::greenSandContact(g, params, history, dt);
+        contactLaw::greenSandContact(g, params, history, rollingHistory, dt);
 
     record = toFoam(history);
+    if (rollingRecord)
+    {
+        *rollingRecord = toFoam(rollingHistory);
+    }
     overlap_.add(g.overlap/g.minRadius);
 
     force = toFoam(f.forceOnI);
