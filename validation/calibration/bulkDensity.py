@@ -10,7 +10,7 @@ clusters whose centres lie in it over its volume, averaged over the last
 0.05 s). Checks, against the green sand's measured loose bulk density
 (bulkDensity in constant/greenSandCoefficients, the reference):
 - the mean over the fills within 2 % of it. A loose cohesive packing
-  differs from fill to fill: solid fractions 0.508-0.531 over these four,
+  differs from fill to fill: solid fractions 0.492-0.515 over these four,
   a standard deviation of 2 %, so the mean of four carries about 1 %, and
   a change of the contact law that moves the packing by 0.01 fails (the
   adhesive friction load moved it by 0.015);
