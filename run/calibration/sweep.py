@@ -12,6 +12,7 @@ sweeps/<case>/:
 
   ./sweep.py                         the sand pile, all four coefficients
   ./sweep.py -case ringShear         the ring shear test (or slump)
+  ./sweep.py -case ringShearSchulze  the ring shear's Schulze procedure
   ./sweep.py -coefficients W,muRpp   some of them (names below)
   ./sweep.py -jobs 2                 runs at a time (default: the cores)
 
@@ -44,9 +45,11 @@ COEFFICIENTS = {
 
 # Each case: its observables, each read from a postProcessing file of the
 # run: ('last', column) of its last data line, ('line', k, column) of its
-# k-th data line, or ('header', key) the number after "# key" in its header
+# k-th data line, ('mean', column) over its data lines, or ('header', key)
+# the number after "# key" in its header
 PILE = 'postProcessing/lagrangian/sandCloud/pile/0/pileProfile.dat'
 LOCUS = 'postProcessing/lagrangian/sandCloud/shear/0/yieldLocus.dat'
+PRESHEAR = 'postProcessing/lagrangian/sandCloud/shear/0/preShear.dat'
 SLUMP = 'postProcessing/lagrangian/sandCloud/slump/0/pileProfile.dat'
 CASES = {
     'sandPile': [
@@ -61,10 +64,24 @@ CASES = {
         ('frictionAngle', LOCUS, ('header', 'frictionAngle_deg'), 'deg'),
         ('cohesion', LOCUS, ('header', 'cohesion_Pa'), 'Pa'),
     ],
+    'ringShearSchulze': [
+        ('preShear1000', PRESHEAR, ('mean', 4), 'Pa'),
+        ('failure250', LOCUS, ('line', 0, 4), 'Pa'),
+        ('failure500', LOCUS, ('line', 1, 4), 'Pa'),
+        ('failure750', LOCUS, ('line', 2, 4), 'Pa'),
+        ('frictionAngle', LOCUS, ('header', 'frictionAngle_deg'), 'deg'),
+        ('cohesion', LOCUS, ('header', 'cohesion_Pa'), 'Pa'),
+    ],
     'slump': [
         ('slump', SLUMP, ('last', 5), 'm'),
         ('spread', SLUMP, ('last', 6), 'm'),
     ],
+}
+
+# A sweep that is a case run another way: its case folder and Allrun's
+# options
+VARIANTS = {
+    'ringShearSchulze': ('ringShear', ['-procedure', 'schulze']),
 }
 
 COEFFS_FILE = 'constant/greenSandCoefficients'
@@ -107,6 +124,8 @@ def read_observable(path, how):
         return float(data[-1][how[1]])
     if how[0] == 'line':
         return float(data[how[1]][how[2]])
+    if how[0] == 'mean':
+        return sum(float(l[how[1]]) for l in data)/len(data)
     for l in lines:
         if l[0] == '#' and len(l) > 2 and l[1] == how[1]:
             return float(l[2])
@@ -118,8 +137,9 @@ def observables(case, folder):
             for name, path, how, _ in CASES[case]}
 
 
-def run_all(runs, jobs):
-    """runs: list of folders; Allrun in each, `jobs` at a time."""
+def run_all(runs, jobs, options=()):
+    """runs: list of folders; Allrun (with options) in each, `jobs` at a
+    time."""
     waiting, running = list(runs), []
     start = time.time()
     while waiting or running:
@@ -127,7 +147,7 @@ def run_all(runs, jobs):
             folder = waiting.pop(0)
             log = open(os.path.join(folder, 'log.Allrun'), 'w')
             running.append((folder, subprocess.Popen(
-                ['./Allrun'], cwd=folder, stdout=log,
+                ['./Allrun'] + list(options), cwd=folder, stdout=log,
                 stderr=subprocess.STDOUT), log))
         time.sleep(2)
         for item in list(running):
@@ -184,8 +204,10 @@ def main():
         if c not in COEFFICIENTS:
             raise SystemExit('sweep: unknown coefficient %s (one of %s)'
                              % (c, ', '.join(COEFFICIENTS)))
-    case, spec = args.case, CASES[args.case]
-    out = os.path.abspath(args.output or os.path.join(HERE, 'sweeps', case))
+    spec = CASES[args.case]
+    case, options = VARIANTS.get(args.case, (args.case, []))
+    out = os.path.abspath(args.output
+                          or os.path.join(HERE, 'sweeps', args.case))
     os.makedirs(out, exist_ok=True)
 
     # The case as it is (one run), then each coefficient's other values
@@ -207,15 +229,15 @@ def main():
             plan[c].append((v, folder))
     print('sweep: %d runs of %s, %d at a time' % (len(folders), case,
                                                    args.jobs), flush=True)
-    run_all(folders, args.jobs)
+    run_all(folders, args.jobs, options)
 
     names = [n for n, _, _, _ in spec]
     csv = ['coefficient,entry,value,' + ','.join(names)]
-    md = ['# Sweep of %s (test size)' % case, '',
+    md = ['# Sweep of %s (test size)' % args.case, '',
           '| coefficient | value | ' + ' | '.join(
               '%s [%s]' % (n, u) for n, _, _, u in spec) + ' |',
           '|---|---|' + '---|'*len(names)]
-    sens = ['# What %s is sensitive to' % case, '',
+    sens = ['# What %s is sensitive to' % args.case, '',
             'Change of each observable from the lowest to the highest value '
             'of each coefficient (the others at the case\'s values).', '',
             '| coefficient | range | ' + ' | '.join(
@@ -223,7 +245,7 @@ def main():
                 for n, _, _, u in spec) + ' |',
             '|---|---|' + '---|'*len(names)]
     for c in coefs:
-        rows = [(v, observables(case, f)) for v, f in plan[c]]
+        rows = [(v, observables(args.case, f)) for v, f in plan[c]]
         plot(out, c, rows, spec)
         for v, obs in rows:
             csv.append('%s,%s,%g,%s' % (c, COEFFICIENTS[c][0], v, ','.join(
