@@ -16,7 +16,7 @@ noise of each observable's stated uncertainty), runs the workflow on them
                      cohesion
   rollingWall        plain Hertz-Mindlin study, hidden mu_r,p-w = 0.2: the
                      same for rollingParticleWall
-  miscalibration     calibration study, mu_r,p-w = 0.35 instead of 0.2 (a
+  miscalibration     calibration study, mu_r,p-w = 0.1 instead of 0.2 (a
                      coefficient the model has): re-calibrates, names no
                      effect
   negativeControl    calibration study, data from the present model itself:
@@ -90,8 +90,11 @@ def store_dir():
 # The hidden values are the chamber's own (mu_r,p-p 0.3, mu_r,p-w 0.2,
 # run/disamatic/constant/greenSandCoefficients), cohesion at the library's
 # probe value (0.5 J/m^2: the chamber's 0.05 hardly shows in these tests)
-# and, for the mis-calibration, mu_r,p-w 0.35 instead of 0.2 (a shift of a
-# third of its range); the seeds are arbitrary and fixed.
+# and, for the mis-calibration, mu_r,p-w 0.1 instead of 0.2 (below the
+# case's value: with the rolling spring the slump's spread saturates above
+# it, 99.98 / 92.77 / 90.65 mm at mu_r,p-w 0.05 / 0.2 / 0.4, test size,
+# 2026-12-22, so that a value above it is hardly seen through the runs'
+# uncertainty); the seeds are arbitrary and fixed.
 TESTS = {
     'rollingResistance': ('calibration', ['-set', 'muRpp=0.3'], 1,
                           'rollingParticleParticle',
@@ -101,8 +104,8 @@ TESTS = {
     'rollingWall': ('hertzMindlin', ['-set', 'muRpw=0.2'], 3,
                     'rollingParticleWall',
                     ('rollingParticleWall_muRpw', 0.2)),
-    'miscalibration': ('calibration', ['-set', 'muRpw=0.35'], 4, None,
-                       ('muRpw', 0.35)),
+    'miscalibration': ('calibration', ['-set', 'muRpw=0.1'], 4, None,
+                       ('muRpw', 0.1)),
     'negativeControl': ('calibration', [], 5, None, None),
     'outsideLibrary': ('calibration', [], 7, 'OUTSIDE', None, 'slowLift'),
     'airCoupling': ('chamber', ['-switchOn', 'airCoupling'], 6,

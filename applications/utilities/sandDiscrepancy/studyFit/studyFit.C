@@ -109,7 +109,10 @@ Foam::fitResult Foam::fit
     {
         if (j < J0.cols()) { f.J.col(j) = J0.col(j); continue; }
         df::Vector xj = f.x;
-        const double step = f.x(j) + h <= 1 ? h : -h;
+        // Downwards where the range allows: a resistance (rolling, friction)
+        // above what the sand needs to rest changes little under the
+        // rolling spring, so the sensitivity lives below the value
+        const double step = f.x(j) - h >= 0 ? -h : h;
         xj(j) += step;
         probes.push_back(withScaled(f.parameters, start, xj));
         cols.push_back(j);
