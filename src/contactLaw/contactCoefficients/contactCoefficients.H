@@ -20,10 +20,11 @@ Description
     and three model choices: rollingModel, the rolling resistance,
     constantTorque (Hovad et al. 2017, eq. 4; constantTorqueRolling.H, the
     default) or elasticPlastic (a spring capped at the same torque, which
-    holds a moment at rest; elasticPlasticRolling.H); rollingSpin, which spin the rolling torque
-    opposes, the relative spin w_i - w_j (relative, Hovad et al. 2017, eq. 4,
-    the default) or only its part normal to the contact normal (tangential:
-    no torque against twisting, as LIGGGHTS' rolling_friction cdt); and
+    holds a moment at rest; elasticPlasticRolling.H); rollingSpin, which
+    spin the rolling torque opposes, the relative spin w_i - w_j (relative,
+    Hovad et al. 2017, eq. 4, the default) or only its part normal to the
+    contact normal (tangential: no torque against twisting, as LIGGGHTS'
+    rolling_friction cdt); and
     frictionLoad, the load that caps the friction and sets the rolling
     torque, adhesive (the default: the cohesion adds to it, as in adhesive
     contact mechanics) or net (the net normal force; frictionLoad.H).

@@ -27,10 +27,11 @@ Description
         Verlet neighbour list on a uniform grid (rebuilt when a particle has
         moved half the skin) that keeps each pair's histories (tangential
         and, with rollingModel elasticPlastic, rolling) in the list itself,
-        so no record is searched per pair; the wall faces are binned once and each particle keeps its candidate faces from the
-        last rebuild; flat and sharp wall sites are classified as
-        OpenFOAM's PairCollision does and evaluated by greenSandWall, which
-        also touches the walls given by formula (analyticWalls);
+        so no record is searched per pair; the wall faces are binned once
+        and each particle keeps its candidate faces from the last rebuild;
+        flat and sharp wall sites are classified as OpenFOAM's
+        PairCollision does and evaluated by greenSandWall, which also
+        touches the walls given by formula (analyticWalls);
       - the parcels are tracked once through the mesh to their new
         positions (patch interactions, vents and processor transfers as
         before).
@@ -438,9 +439,9 @@ private:
         }
 
         //- Write the pair histories (and rolling ones) to the parcels'
-        //  records (write times only), and refresh the records as a pairCollision step does
-        //  (all at a write time, else those a wall touched in the last two
-        //  of the nSub sub-steps)
+        //  records (write times only), and refresh the records as a
+        //  pairCollision step does (all at a write time, else those a wall
+        //  touched in the last two of the nSub sub-steps)
         void writeRecords(const bool pairHistories, const label nSub);
 
 

@@ -283,7 +283,8 @@ void Foam::GreenSandFast<CloudType>::carryHistories
                     else if
                     (
                         !rollingHistory.empty()
-                     && proc == origProc_[j] + collisionHistories::rollingProcOffset
+                     && proc
+                     == origProc_[j] + collisionHistories::rollingProcOffset
                     )
                     {
                         rollingHistory[k] = toContact(rec.collisionData());
