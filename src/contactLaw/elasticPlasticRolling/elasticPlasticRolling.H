@@ -44,8 +44,7 @@ Description
 #ifndef contactLaw_elasticPlasticRolling_H
 #define contactLaw_elasticPlasticRolling_H
 
-#include "contactGeometry.H"
-#include "contactCoefficients.H"
+#include "mindlinTangential.H"
 
 namespace contactLaw
 {
@@ -58,9 +57,7 @@ inline double rollingStiffness
     const contactScales& s
 )
 {
-    return
-        8*p.effectiveShearModulus*s.sqrtRadiusOverlap
-       *g.effectiveRadius*g.effectiveRadius;
+    return tangentialStiffness(p, s)*g.effectiveRadius*g.effectiveRadius;
 }
 
 

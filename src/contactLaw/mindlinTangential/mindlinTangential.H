@@ -37,6 +37,17 @@ Description
 namespace contactLaw
 {
 
+//- The Mindlin tangential stiffness K_t = 8 G* sqrt(R* delta) of a contact
+inline double tangentialStiffness
+(
+    const contactParameters& p,
+    const contactScales& s
+)
+{
+    return 8*p.effectiveShearModulus*s.sqrtRadiusOverlap;
+}
+
+
 inline vec3 mindlinTangential
 (
     const contactGeometry& g,
@@ -50,7 +61,7 @@ inline vec3 mindlinTangential
     vec3 xi = rotatedIntoTangentPlane(history, g.normal);
     xi += dt*g.tangentialVelocity;
 
-    const double stiffness = 8*p.effectiveShearModulus*s.sqrtRadiusOverlap;
+    const double stiffness = tangentialStiffness(p, s);
     const double damping = p.tangentialDampingFactor*s.sqrtMassStiffness;
 
     vec3 force = -stiffness*xi - damping*g.tangentialVelocity;
