@@ -33,12 +33,10 @@ inertial number of 0.03-0.04, not quasi-statically). In stage 2 the lid's
 mean load came out 6.7 % above its target once (mu_s,p-p 0.1); tau/sigma
 uses the measured sigma, so the tolerance is 10 %.
 
-Cohesion is not checked here: with the net load (frictionLoad net) W 0
-against 1 J/m^2 moved tau/sigma within the scatter (2026-12-15); with the
-adhesive load, the default, the intercept rises from W 0 to 0.5 J/m^2 but
-not further to 1 (run/calibration/README.md): the more cohesive fills are
-looser and still compacting when the stages are read, so the check waits
-for a pre-shear. The slump test checks cohesion.
+Cohesion is checked by ringShearCohesion.py, on the Schulze procedure:
+steady shear of fills of different W compares fills of different
+densities (the more cohesive the looser, still compacting when the stages
+are read; run/calibration/README.md).
 """
 import math
 import os

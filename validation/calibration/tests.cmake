@@ -8,7 +8,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 # Each runs its cases two at a time: it takes both cores
 foreach(check bulkDensity sandPileDirections ringShearDirections
-        slumpDirections)
+        ringShearCohesion slumpDirections)
     add_test(NAME calibration.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/calibration/${check}.py)

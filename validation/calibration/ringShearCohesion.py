@@ -1,0 +1,176 @@
+#!/usr/bin/env python3
+# License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
+"""ringShearCohesion: the ring shear test's cohesion rises with W.
+
+Runs run/calibration/ringShear's Schulze procedure (test size; pre-shear
+at 1000 Pa, shear to failure at 250, 500 and 750 Pa) at three surface
+energies W = 0, 0.5 and 1 J/m^2, one fill each, and checks:
+- the cohesion intercept rises with W, each step by more than the stage
+  scatter, STAGE_SCATTER: the standard deviation of a failure point
+  between two fills of the same sand (20 Pa pooled over the 9 pairs of
+  two fills at W 0, 0.5 and 1, 2026-12-22);
+- the rise against Rumpf's tensile strength of a bed of bonded spheres
+  (Rumpf, Chem. Ing. Tech. 30, 1958), sigma_t = 9/8 (1 - eps)/eps F/d^2
+  with the pull-off force F = 3/2 pi R* W of the law's constant cohesion
+  and the porosity eps of the sand's bulk density, turned into an
+  intercept by the yield locus' own slope, c = sigma_t tan(phi): within a
+  factor RUMPF_FACTOR (Rumpf's estimate takes the coordination number as
+  pi/eps, and the law's adhesive friction load adds to the strength).
+
+The intercept is read at the three runs' common friction angle (one line
+slope fitted to the nine failure points, an intercept for each W): the
+failure stresses rise at every load, but a line through one run's three
+points alone tilts with its scatter (its intercepts of 2026-12-22: 49,
+182 and 216 Pa, the slopes 24.7, 21.8 and 26.1 deg), so that its
+intercept carries the scatter of an extrapolation. Both are printed.
+
+The sample is filled, settled and loaded to the pre-shear stress without
+cohesion, and W acts from the first write time after the load is on
+(SWITCH_TIME, a restart): a loose cohesive fill takes longer than the
+procedure's first pre-shear to consolidate (at W 1 its pre-shear stress
+was still rising through 90-160 Pa at the end, against 400-430 Pa
+cohesionless), so that fills of different W would be compared at
+different densities, not at the same steady state.
+"""
+import concurrent.futures
+import math
+import os
+import subprocess
+
+import directions as D
+import verification as V
+
+LOCUS = 'postProcessing/lagrangian/sandCloud/shear/%s/yieldLocus.dat'
+W_VALUES = (0, 0.5, 1.0)    # [J/m^2]
+SEEDS = (0, 1)              # fills a value (the lattice jitter)
+SWITCH_TIME = 0.5           # [s] the first write (writeInterval 0.5 s of
+                            # procedures/schulze) after loadTime (0.4 s)
+RUMPF_FACTOR = 2
+COEFFS = 'constant/greenSandCoefficients'
+
+
+def run(folder, cohesion, seed):
+    """The Schulze procedure in folder; cohesion from SWITCH_TIME on."""
+    args = ['./Allrun', '-procedure', 'schulze', '-seed', str(seed)]
+    if cohesion == 0:
+        subprocess.run(args, cwd=folder, check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+        return '0'
+    control = os.path.join(folder, 'system', 'controlDict')
+    with open(control) as f:
+        text = f.read()
+    with open(control, 'w') as f:
+        f.write(text.replace('$endTime;', '%g;' % SWITCH_TIME, 1))
+    subprocess.run(args, cwd=folder, check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+    if not os.path.isdir(os.path.join(folder, '%g' % SWITCH_TIME)):
+        raise SystemExit('%s: no time %g written' % (folder, SWITCH_TIME))
+    with open(control, 'w') as f:
+        f.write(text)
+    # The restart (startFrom latestTime) with the sand's W, which the
+    # tester's bars follow (constant/sandCloudProperties: barWall)
+    V.set_entry(folder, COEFFS, 'particleParticle/cohesionEnergy', cohesion)
+    with open(os.path.join(folder, 'log.sandShotFoam.cohesive'), 'w') as log:
+        subprocess.run(['sandShotFoam'], cwd=folder, check=True, stdout=log,
+                       stderr=subprocess.STDOUT)
+    return '%g' % SWITCH_TIME
+
+
+def value(folder, dict_file, entry):
+    """A case's number (foamDictionary -value, the case's includes
+    expanded)."""
+    out = subprocess.run(['foamDictionary', '-entry', entry, '-value',
+                          dict_file], cwd=folder, check=True, text=True,
+                         stdout=subprocess.PIPE,
+                         env=dict(os.environ, FOAM_CASE=folder, PWD=folder))
+    return float(out.stdout.split()[0])
+
+
+def fit(points):
+    """Least-squares line tau = c + sigma tan(phi): (c, phi [deg])."""
+    n = len(points)
+    ms = sum(s for s, _ in points)/n
+    mt = sum(t for _, t in points)/n
+    slope = (sum((s - ms)*(t - mt) for s, t in points)
+             / sum((s - ms)**2 for s, _ in points))
+    return mt - slope*ms, math.degrees(math.atan(slope))
+
+
+def analyse(loci, folder):
+    """The checks on the failure points loci[w][f] = [(sigma, tau), ...]
+    of each W and fill; folder: a run, for the case's sizes."""
+    # The stage scatter: a failure point's standard deviation between two
+    # fills of the same sand, pooled over the loads and the W
+    diffs = [a[1] - b[1] for fills in loci for a, b in zip(*fills)]
+    scatter = math.sqrt(sum(x*x for x in diffs)/len(diffs)/2)
+
+    # One slope through all the points, an intercept for each W: the mean
+    # of its points less the slope times their mean stress
+    points = [[pt for fill in fills for pt in fill] for fills in loci]
+    ms = [sum(s for s, _ in p)/len(p) for p in points]
+    mt = [sum(t for _, t in p)/len(p) for p in points]
+    slope = (sum((s - ms[k])*(t - mt[k]) for k, p in enumerate(points)
+                 for s, t in p)
+             / sum((s - ms[k])**2 for k, p in enumerate(points)
+                   for s, _ in p))
+    common = [mt[k] - slope*ms[k] for k in range(len(points))]
+    phi = math.degrees(math.atan(slope))
+
+    V.header('Schulze ring shear, W %s J/m^2 (test size, fills %s)'
+             % (' / '.join('%g' % w for w in W_VALUES),
+                ', '.join(str(f) for f in SEEDS)))
+    for w, fills, c in zip(W_VALUES, loci, common):
+        for seed, p in zip(SEEDS, fills):
+            own_c, own_phi = fit(p)
+            print('W %g, fill %d: failure tau %s Pa at sigma %s Pa; its own '
+                  'line: %.0f Pa, %.1f deg'
+                  % (w, seed, ' / '.join('%.0f' % t for _, t in p),
+                     ' / '.join('%.0f' % s for s, _ in p), own_c, own_phi))
+        print('W %g: intercept %.0f Pa at the common %.1f deg' % (w, c, phi))
+    print('stage scatter (a failure point, fill to fill, %d pairs): %.1f Pa'
+          % (len(diffs), scatter))
+    for k in range(1, len(W_VALUES)):
+        V.bound('cohesion intercept step, W %g -> %g, over the stage '
+                'scatter' % (W_VALUES[k - 1], W_VALUES[k]),
+                (common[k] - common[k - 1])/scatter, lower=1)
+
+    # Rumpf: the clusters' pull-off force and the bed's porosity
+    d = value(folder, 'system/shearParameters', 'clusterDiameter')
+    eps = 1 - (value(folder, COEFFS, 'bulkDensity')
+               / value(folder, COEFFS, 'clusterDensity'))
+    for k in range(1, len(W_VALUES)):
+        pull_off = 1.5*math.pi*(d/4)*W_VALUES[k]
+        sigma_t = 9/8*(1 - eps)/eps*pull_off/d**2
+        rumpf = sigma_t*slope
+        rise = common[k] - common[0]
+        print('W %g: rise %.0f Pa, Rumpf %.0f Pa (sigma_t %.0f Pa, eps %.3f)'
+              % (W_VALUES[k], rise, rumpf, sigma_t, eps))
+        V.bound('rise of the intercept over Rumpf, W %g' % W_VALUES[k],
+                rise/rumpf, lower=1/RUMPF_FACTOR, upper=RUMPF_FACTOR)
+    V.finish()
+
+
+def main():
+    folders = [[D.clone('ringShear', 'ringShearCohesion',
+                        'W%g-seed%d' % (w, seed),
+                        [('particleParticle/cohesionEnergy', 0)])
+                for seed in SEEDS] for w in W_VALUES]
+    jobs = [(f, w, seed) for w, fills in zip(W_VALUES, folders)
+            for f, seed in zip(fills, SEEDS)]
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        starts = list(pool.map(lambda job: run(*job), jobs))
+    loci, k = [], 0
+    for fills in folders:
+        loci.append([])
+        for folder in fills:
+            rows = D.data_lines(os.path.join(folder, LOCUS % starts[k]))
+            k += 1
+            loci[-1].append([(r[3], r[4]) for r in rows])
+            if len(loci[-1][-1]) != 3:
+                raise SystemExit('%s: %d failure points, not 3'
+                                 % (folder, len(loci[-1][-1])))
+    analyse(loci, folders[0][0])
+
+
+if __name__ == '__main__':
+    main()
