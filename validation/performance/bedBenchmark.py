@@ -155,10 +155,10 @@ STOCK = '''
 '''
 
 
-def foam_case(path, case, n, steps, law, ranks, split, subSteps):
+def foam_case(path, case, n, steps, law, ranks, split, subSteps, cellSize):
     (L, W, H), centres = geometry(case, n)
-    cells = [max(1, int(L/(2*D))), max(1, int(W/(2*D))),
-             max(1, int(H/(2*D)))]
+    h = cellSize*D
+    cells = [max(1, int(L/h)), max(1, int(W/h)), max(1, int(H/h))]
     for sub in ('0', 'constant', 'system'):
         os.makedirs(os.path.join(path, sub), exist_ok=True)
     w = lambda name, text: open(os.path.join(path, name), 'w').write(text)
@@ -405,6 +405,11 @@ def main():
     ap.add_argument('--subSteps', type=int, default=20,
                     help='DEM steps a fluid step (OpenFOAM codes)')
     ap.add_argument('--codes', default='fast,green,stock,liggghts')
+    ap.add_argument('--cellSize', type=float, default=4,
+                    help='the OpenFOAM mesh\'s cells, in sphere diameters '
+                         '(default 4: the machine-sized chamber\'s 8 mm cells '
+                         'over its 2 mm clusters, within unresolved CFD-DEM\'s '
+                         'cells of 3-5 diameters)')
     args = ap.parse_args()
     if args.steps is None:
         args.steps = 200 if args.case == 'bed' else 4000
@@ -433,7 +438,7 @@ def main():
                     else:
                         count = foam_case(path, args.case, n, args.steps,
                                           code, np_, args.split,
-                                          args.subSteps)
+                                          args.subSteps, args.cellSize)
                         r = run_foam(path, np_)
                     steps, seconds, rss, ke, cn = r
                     rate = count*steps/seconds
@@ -468,9 +473,9 @@ def main():
     out = os.path.join(BUILD, 'results-%s-%s.md' % (args.case, stamp))
     with open(out, 'w') as f:
         f.write('# %s benchmark, %s (%d steps, median of %d runs, ranks '
-                'split along %s)\n\n%s\n' % (args.case, stamp, args.steps,
-                                               args.repeats, args.split,
-                                               table))
+                'split along %s, OpenFOAM cells of %g diameters)\n\n%s\n'
+                % (args.case, stamp, args.steps, args.repeats, args.split,
+                   args.cellSize, table))
     print('\n' + table + '\n\nwritten to %s' % out)
 
 

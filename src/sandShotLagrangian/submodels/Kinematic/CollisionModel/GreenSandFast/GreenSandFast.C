@@ -42,6 +42,7 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     wallBinsZ_(0),
     wallBinsBuilt_(false),
     nReal_(0),
+    uniformPairs_(false),
     listBuilt_(false),
     rebuilds_(0),
     steps_(0)

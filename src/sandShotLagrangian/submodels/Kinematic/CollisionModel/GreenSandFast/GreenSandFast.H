@@ -231,12 +231,17 @@ private:
             std::vector<vector> aCoupled_, aNonCoupled_, dUTrans_;
             std::vector<double> bCoupled_, massEff_;
 
-            // Verlet half list (j > i) with each pair's tangential history,
-            // its rolling spring's torque (empty without the spring) and
-            // its constants (effective radius, mass, inertia)
+            // Verlet half list (j > i) with each pair's tangential history
+            // and its rolling spring's torque (empty without the spring)
             std::vector<label> nbrStart_, nbr_;
             std::vector<contactLaw::vec3> history_, rollingHistory_;
-            std::vector<contactLaw::pairConstants> pairConstants_;
+
+            // A pair's constants (effective radius, mass, inertia): one set
+            // for all while every particle has the same size and mass (the
+            // cases' clusters), else worked out for each touching pair. A
+            // set kept for every listed pair cost 32 bytes a pair
+            bool uniformPairs_;
+            contactLaw::pairConstants uniformPairConstants_;
 
             // Candidate wall faces of each particle at the last rebuild,
             // copied out of the bins into one array (the bins' lists sit
@@ -343,7 +348,17 @@ private:
             std::vector<contactLaw::vec3>& rollingHistory
         ) const;
 
-        //- Each listed pair's constants (effective radius, mass, inertia)
+        //- A particle's radius and mass, for its pairs' constants
+        contactLaw::body massBody(const label i) const
+        {
+            contactLaw::body b;
+            b.radius = r_[i];
+            b.mass = m_[i];
+            return b;
+        }
+
+        //- Whether all particles (images too) have one size and mass, and
+        //  then their pairs' constants
         void updatePairConstants();
 
         //- Each particle's candidate wall faces, out of its bin

@@ -97,6 +97,7 @@ void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
         const vec3 Ui = U_[i];
         const vec3 Wi = W_[i];
         const double ri = r_[i];
+        const contactLaw::body bi = massBody(i);
         for (label k = k0; k < k1; ++k)
         {
             const label j = nbr_[k];
@@ -116,7 +117,10 @@ void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
 
             batch.set
             (
-                m, d, Ui - U_[j], Wi, W_[j], ri, r_[j], pairConstants_[k],
+                m, d, Ui - U_[j], Wi, W_[j], ri, r_[j],
+                uniformPairs_
+              ? uniformPairConstants_
+              : contactLaw::pairConstantsOf(bi, massBody(j)),
                 history_[k], rolling ? rollingHistory_[k] : vec3()
             );
             pairOf[m] = k;

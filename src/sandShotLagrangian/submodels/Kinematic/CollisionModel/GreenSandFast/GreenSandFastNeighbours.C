@@ -93,7 +93,6 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     nbr_.swap(nbr);
     history_.swap(history);
     rollingHistory_.swap(rollingHistory);
-
     updatePairConstants();
 
     xBuild_.assign(x_.begin(), x_.begin() + nReal_);
@@ -361,23 +360,16 @@ void Foam::GreenSandFast<CloudType>::carryHistories
 template<class CloudType>
 void Foam::GreenSandFast<CloudType>::updatePairConstants()
 {
-    // The same expressions as pairGeometry's own, once a rebuild
-    auto massBody = [&](const label i)
+    const label nAll = label(r_.size());
+    uniformPairs_ = nAll > 0;
+    for (label i = 1; i < nAll && uniformPairs_; ++i)
     {
-        contactLaw::body b;
-        b.radius = r_[i];
-        b.mass = m_[i];
-        return b;
-    };
-    pairConstants_.resize(nbr_.size());
-    for (label i = 0; i < nReal_; ++i)
+        uniformPairs_ = r_[i] == r_[0] && m_[i] == m_[0];
+    }
+    if (uniformPairs_)
     {
-        const contactLaw::body bi = massBody(i);
-        for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
-        {
-            pairConstants_[k] =
-                contactLaw::pairConstantsOf(bi, massBody(nbr_[k]));
-        }
+        uniformPairConstants_ =
+            contactLaw::pairConstantsOf(massBody(0), massBody(0));
     }
 }
 
