@@ -155,7 +155,8 @@ STOCK = '''
 '''
 
 
-def foam_case(path, case, n, steps, law, ranks, split, subSteps, cellSize):
+def foam_case(path, case, n, steps, law, ranks, split, subSteps, cellSize,
+              balance=False):
     (L, W, H), centres = geometry(case, n)
     h = cellSize*D
     cells = [max(1, int(L/h)), max(1, int(W/h)), max(1, int(H/h))]
@@ -184,7 +185,23 @@ interpolationSchemes { default linear; } snGradSchemes { default corrected; }
     w('system/decomposeParDict', FOAM_HEADER % ('dictionary',
       'decomposeParDict') + '''
 numberOfSubdomains %d; method simple; coeffs { n (%s); }
-''' % (ranks, ' '.join(str(ranks if a == split else 1) for a in 'xyz')))
+%s''' % (ranks, ' '.join(str(ranks if a == split else 1) for a in 'xyz'),
+           'weightField cellWeight;\n' if balance else ''))
+    if balance:
+        # decomposePar's weightField: the particles each cell holds at the
+        # start (blockMesh's cell order, x fastest), so that the ranks
+        # share the particles, not the cells; an empty cell weighs 1 %
+        count = [0.01]*(cells[0]*cells[1]*cells[2])
+        for x, y, z in centres:
+            i = min(int(x/L*cells[0]), cells[0] - 1)
+            j = min(int(y/W*cells[1]), cells[1] - 1)
+            k = min(int(z/H*cells[2]), cells[2] - 1)
+            count[i + cells[0]*(j + cells[1]*k)] += 1
+        w('0/cellWeight', FOAM_HEADER % ('volScalarField', 'cellWeight')
+          + 'dimensions [0 0 0 0 0 0 0];\ninternalField nonuniform '
+          + 'List<scalar> %d\n(\n%s\n);\n' % (len(count), '\n'.join(
+              '%g' % c for c in count))
+          + 'boundaryField { walls { type calculated; value uniform 0; } }\n')
     w('constant/g', FOAM_HEADER % ('uniformDimensionedVectorField', 'g') +
       'dimensions [0 1 -2 0 0 0 0]; value (0 0 -9.81);\n')
     w('constant/transportProperties', FOAM_HEADER % ('dictionary',
@@ -405,6 +422,9 @@ def main():
     ap.add_argument('--subSteps', type=int, default=20,
                     help='DEM steps a fluid step (OpenFOAM codes)')
     ap.add_argument('--codes', default='fast,green,stock,liggghts')
+    ap.add_argument('--balance', action='store_true',
+                    help='decompose by the particles each cell holds at the '
+                         'start (decomposePar weightField), not by cells')
     ap.add_argument('--cellSize', type=float, default=4,
                     help='the OpenFOAM mesh\'s cells, in sphere diameters '
                          '(default 4: the machine-sized chamber\'s 8 mm cells '
@@ -438,7 +458,8 @@ def main():
                     else:
                         count = foam_case(path, args.case, n, args.steps,
                                           code, np_, args.split,
-                                          args.subSteps, args.cellSize)
+                                          args.subSteps, args.cellSize,
+                                          args.balance)
                         r = run_foam(path, np_)
                     steps, seconds, rss, ke, cn = r
                     rate = count*steps/seconds
@@ -473,8 +494,9 @@ def main():
     out = os.path.join(BUILD, 'results-%s-%s.md' % (args.case, stamp))
     with open(out, 'w') as f:
         f.write('# %s benchmark, %s (%d steps, median of %d runs, ranks '
-                'split along %s, OpenFOAM cells of %g diameters)\n\n%s\n'
+                'split along %s%s, OpenFOAM cells of %g diameters)\n\n%s\n'
                 % (args.case, stamp, args.steps, args.repeats, args.split,
+                   ' by the particles (weightField)' if args.balance else '',
                    args.cellSize, table))
     print('\n' + table + '\n\nwritten to %s' % out)
 

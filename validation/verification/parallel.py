@@ -3,17 +3,50 @@
 """Serial against decomposePar + mpirun -np 2 (run/verification/settlingBed).
 
 The first 40 ms of the settling bed (2025 spheres falling; from 10 ms on
-the lower layers land and pile up) run once serially and once on two ranks
-split down the middle of the bed (system/decomposeParDict), so that
-contacts across the processor boundary are evaluated through OpenFOAM's
-referred particles. The two runs must agree on the particle count exactly
-and on the mass and the linear kinetic energy of every step to 1e-8
-relative (forces are summed in another order on two ranks, so round-off
-may differ).
+the lower layers land and pile up) run once serially and twice on two
+ranks:
+- split down the middle of the bed (system/decomposeParDict), so that
+  contacts across the processor boundary are evaluated through the
+  engine's images of the other rank's particles;
+- split across the fall, by the particles each cell holds at the start
+  (decomposePar's weightField, BALANCE: the ranks share the particles,
+  not the cells): the cut lies at the bed's median height (274 and 302
+  cells, 2026-12-22, where halving the cells gives 288 each), and the
+  upper rank's spheres fall through it onto the lower's.
+Each must agree with the serial run on the particle count exactly and on
+the mass and the linear kinetic energy of every step to 1e-8 relative
+(forces are summed in another order on two ranks, so round-off may
+differ).
 """
+import os
+import re
+import subprocess
 
 import verification as V
 from settlingBed import log_series
+
+CELLS = (6, 16, 6)              # system/blockMeshDict: 24 x 64 x 24 mm
+BOX = (0.024, 0.064, 0.024)     # [m]
+
+
+def write_weights(case):
+    """0/cellWeight: the particles in each cell of the box (blockMesh's
+    order, x fastest), an empty cell 1 %; decomposePar's weightField."""
+    with open(os.path.join(case, 'constant', 'bedPositions')) as f:
+        text = f.read()
+    points = [tuple(float(v) for v in m.groups()) for m in
+              re.finditer(r'^\((\S+) (\S+) (\S+)\)$', text, re.M)]
+    count = [0.01]*(CELLS[0]*CELLS[1]*CELLS[2])
+    for p in points:
+        ijk = [min(int(p[a]/BOX[a]*CELLS[a]), CELLS[a] - 1) for a in range(3)]
+        count[ijk[0] + CELLS[0]*(ijk[1] + CELLS[1]*ijk[2])] += 1
+    with open(os.path.join(case, '0', 'cellWeight'), 'w') as f:
+        f.write('FoamFile\n{\n    version 2.0;\n    format ascii;\n'
+                '    class volScalarField;\n    object cellWeight;\n}\n'
+                'dimensions [0 0 0 0 0 0 0];\ninternalField nonuniform '
+                'List<scalar> %d\n(\n%s\n);\nboundaryField\n{\n'
+                '    ".*" { type calculated; value uniform 0; }\n}\n'
+                % (len(count), '\n'.join('%g' % c for c in count)))
 
 
 def main():
@@ -28,16 +61,29 @@ def main():
     p = log_series(V.run_parallel(
         parallel, setup=(['blockMesh'], ['./makeBedPositions.py'])))
 
-    V.header('Settling bed, 40 ms: serial against 2 ranks')
-    V.check('steps', len(p), len(s), 0)
-    V.check('particles at the end', p[-1]['n'], s[-1]['n'], 0)
-    worst_m = max(abs(a['mass'] - b['mass'])/b['mass'] for a, b in zip(p, s))
-    worst_k = max(abs(a['ke'] - b['ke'])/b['ke'] for a, b in zip(p, s)
-                  if b['ke'] > 0)
-    V.check('largest relative difference of the mass', worst_m, 0,
-            abs_tol=1e-8)
-    V.check('largest relative difference of kinetic energy', worst_k, 0,
-            abs_tol=1e-8)
+    balanced = V.clone('settlingBed', 'parallel-np2-balanced')
+    V.set_entry(balanced, 'system/controlDict', 'endTime', 0.04)
+    V.set_entry(balanced, 'system/controlDict', 'writeInterval', 500)
+    V.set_entry(balanced, 'system/decomposeParDict', 'coeffs/n', '(1 2 1)')
+    V.foam_dictionary(balanced, 'system/decomposeParDict', 'weightField',
+                      '-add', 'cellWeight')
+    subprocess.run(['./makeBedPositions.py'], cwd=balanced, check=True)
+    write_weights(balanced)
+    b = log_series(V.run_parallel(balanced))
+
+    for label, runs in (('down the middle', p), ('by the particles', b)):
+        V.header('Settling bed, 40 ms: serial against 2 ranks split %s'
+                 % label)
+        V.check('steps', len(runs), len(s), 0)
+        V.check('particles at the end', runs[-1]['n'], s[-1]['n'], 0)
+        worst_m = max(abs(a['mass'] - c['mass'])/c['mass']
+                      for a, c in zip(runs, s))
+        worst_k = max(abs(a['ke'] - c['ke'])/c['ke'] for a, c in zip(runs, s)
+                      if c['ke'] > 0)
+        V.check('largest relative difference of the mass', worst_m, 0,
+                abs_tol=1e-8)
+        V.check('largest relative difference of kinetic energy', worst_k, 0,
+                abs_tol=1e-8)
     V.finish()
 
 
