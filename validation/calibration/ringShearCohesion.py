@@ -4,25 +4,25 @@
 
 Runs run/calibration/ringShear's Schulze procedure (test size; pre-shear
 at 1000 Pa, shear to failure at 250, 500 and 750 Pa) at three surface
-energies W = 0, 0.5 and 1 J/m^2, one fill each, and checks:
+energies W = 0, 0.5 and 1 J/m^2, two fills each (SEEDS; 6 runs, about 8
+minutes on 2 cores), and checks:
 - the cohesion intercept rises with W, each step by more than the stage
-  scatter, STAGE_SCATTER: the standard deviation of a failure point
-  between two fills of the same sand (20 Pa pooled over the 9 pairs of
-  two fills at W 0, 0.5 and 1, 2026-12-22);
+  scatter: the standard deviation of a failure point between the two
+  fills of the same sand, pooled over the 9 pairs (40.8 Pa, 2026-12-22);
 - the rise against Rumpf's tensile strength of a bed of bonded spheres
   (Rumpf, Chem. Ing. Tech. 30, 1958), sigma_t = 9/8 (1 - eps)/eps F/d^2
   with the pull-off force F = 3/2 pi R* W of the law's constant cohesion
   and the porosity eps of the sand's bulk density, turned into an
-  intercept by the yield locus' own slope, c = sigma_t tan(phi): within a
+  intercept by the yield locus' slope, c = sigma_t tan(phi): within a
   factor RUMPF_FACTOR (Rumpf's estimate takes the coordination number as
   pi/eps, and the law's adhesive friction load adds to the strength).
 
-The intercept is read at the three runs' common friction angle (one line
-slope fitted to the nine failure points, an intercept for each W): the
-failure stresses rise at every load, but a line through one run's three
-points alone tilts with its scatter (its intercepts of 2026-12-22: 49,
-182 and 216 Pa, the slopes 24.7, 21.8 and 26.1 deg), so that its
-intercept carries the scatter of an extrapolation. Both are printed.
+The intercept is read at the runs' common friction angle (one slope
+fitted to all 18 failure points, an intercept for each W: the mean of its
+points less the slope times their mean stress). A line through one run's
+three points alone tilts with their scatter (slopes of 16.5 to 28.8 deg
+on 2026-12-22), so that its intercept carries the scatter of an
+extrapolation; it is printed beside.
 
 The sample is filled, settled and loaded to the pre-shear stress without
 cohesion, and W acts from the first write time after the load is on
