@@ -63,6 +63,10 @@ import statistics
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                '..', 'verification'))
+import verification as V  # noqa: E402
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.abspath(os.path.join(HERE, '..', '..'))
 BUILD = os.path.join(ROOT, 'validation', 'build', 'performance')
@@ -189,19 +193,8 @@ numberOfSubdomains %d; method simple; coeffs { n (%s); }
            'weightField cellWeight;\n' if balance else ''))
     if balance:
         # decomposePar's weightField: the particles each cell holds at the
-        # start (blockMesh's cell order, x fastest), so that the ranks
-        # share the particles, not the cells; an empty cell weighs 1 %
-        count = [0.01]*(cells[0]*cells[1]*cells[2])
-        for x, y, z in centres:
-            i = min(int(x/L*cells[0]), cells[0] - 1)
-            j = min(int(y/W*cells[1]), cells[1] - 1)
-            k = min(int(z/H*cells[2]), cells[2] - 1)
-            count[i + cells[0]*(j + cells[1]*k)] += 1
-        w('0/cellWeight', FOAM_HEADER % ('volScalarField', 'cellWeight')
-          + 'dimensions [0 0 0 0 0 0 0];\ninternalField nonuniform '
-          + 'List<scalar> %d\n(\n%s\n);\n' % (len(count), '\n'.join(
-              '%g' % c for c in count))
-          + 'boundaryField { walls { type calculated; value uniform 0; } }\n')
+        # start, so that the ranks share the particles, not the cells
+        V.write_cell_weights(path, centres, (L, W, H), cells)
     w('constant/g', FOAM_HEADER % ('uniformDimensionedVectorField', 'g') +
       'dimensions [0 1 -2 0 0 0 0]; value (0 0 -9.81);\n')
     w('constant/transportProperties', FOAM_HEADER % ('dictionary',

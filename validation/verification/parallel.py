@@ -33,23 +33,12 @@ BOX = (0.024, 0.064, 0.024)     # [m]
 
 
 def write_weights(case):
-    """0/cellWeight: the particles in each cell of the box (blockMesh's
-    order, x fastest), an empty cell 1 %; decomposePar's weightField."""
+    """0/cellWeight from the case's constant/bedPositions."""
     with open(os.path.join(case, 'constant', 'bedPositions')) as f:
         text = f.read()
     points = [tuple(float(v) for v in m.groups()) for m in
               re.finditer(r'^\((\S+) (\S+) (\S+)\)$', text, re.M)]
-    count = [0.01]*(CELLS[0]*CELLS[1]*CELLS[2])
-    for p in points:
-        ijk = [min(int(p[a]/BOX[a]*CELLS[a]), CELLS[a] - 1) for a in range(3)]
-        count[ijk[0] + CELLS[0]*(ijk[1] + CELLS[1]*ijk[2])] += 1
-    with open(os.path.join(case, '0', 'cellWeight'), 'w') as f:
-        f.write('FoamFile\n{\n    version 2.0;\n    format ascii;\n'
-                '    class volScalarField;\n    object cellWeight;\n}\n'
-                'dimensions [0 0 0 0 0 0 0];\ninternalField nonuniform '
-                'List<scalar> %d\n(\n%s\n);\nboundaryField\n{\n'
-                '    ".*" { type calculated; value uniform 0; }\n}\n'
-                % (len(count), '\n'.join('%g' % c for c in count)))
+    V.write_cell_weights(case, points, BOX, CELLS)
 
 
 def main():

@@ -317,6 +317,24 @@ def internal_field(case, time, name):
     return values
 
 
+def write_cell_weights(case, points, box, cells):
+    """0/cellWeight for decomposePar's weightField: the points (particle
+    centres) in each cell of a blockMesh box from (0 0 0) to box [m] with
+    cells (nx ny nz) (blockMesh's order, x fastest), an empty cell 1 %; so
+    that the ranks share the particles, not the cells."""
+    count = [0.01]*(cells[0]*cells[1]*cells[2])
+    for p in points:
+        ijk = [min(int(p[a]/box[a]*cells[a]), cells[a] - 1) for a in range(3)]
+        count[ijk[0] + cells[0]*(ijk[1] + cells[1]*ijk[2])] += 1
+    with open(os.path.join(case, '0', 'cellWeight'), 'w') as f:
+        f.write('FoamFile\n{\n    version 2.0;\n    format ascii;\n'
+                '    class volScalarField;\n    object cellWeight;\n}\n'
+                'dimensions [0 0 0 0 0 0 0];\ninternalField nonuniform '
+                'List<scalar> %d\n(\n%s\n);\nboundaryField\n{\n'
+                '    ".*" { type calculated; value uniform 0; }\n}\n'
+                % (len(count), '\n'.join('%g' % c for c in count)))
+
+
 def run_parallel(case, setup=(['blockMesh'],), np=2):
     """Set the case up (commands), decomposePar and mpirun -np NP
     sandShotFoam -parallel; return the solver log text."""
