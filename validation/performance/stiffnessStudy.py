@@ -14,7 +14,10 @@ runs the default chamber (run/disamatic, the air coupled) at E and at
 - the pocket masses, their mean and shot-to-shot standard deviation at
   each modulus, and the change of the mean in standard errors of the
   difference (the result is insensitive where that is within 2);
-- the sand injected (the shot itself);
+- the change over the shot-to-shot scatter (the standard deviation of a
+  shot pooled over the two moduli): within 1, the modulus moves a pocket
+  less than one shot differs from another;
+- the sand injected (the shot itself) and the sand the slot held back;
 - the largest and the mean contact overlap over radius (overlap.dat);
 - the cost: the solver's CPU time (ExecutionTime) at the stiffer modulus
   over the softened one's, run for run.
@@ -50,6 +53,15 @@ def execution_time(work, run):
     with open(log) as f:
         times = re.findall(r'^ExecutionTime = (\S+) s', f.read(), re.M)
     return float(times[-1])
+
+
+def held_back(work, run):
+    """The sand the slot held back over the shot [kg] (the log's last
+    'Sand held back at the slot')."""
+    log = os.path.join(work, 'runs', run, 'log.sandShotFoam')
+    with open(log) as f:
+        return float(re.findall(r'Sand held back at the slot\s+= (\S+)',
+                                f.read())[-1])
 
 
 def overlap(work, run):
@@ -106,30 +118,37 @@ def main():
             res[key] = dict(
                 pockets=[D.pockets(f, r) for r in runs],
                 injected=[D.injected(f, r) for r in runs],
+                held=[held_back(f, r) for r in runs],
                 overlap=[overlap(f, r) for r in runs],
                 cpu=[execution_time(f, r) for r in runs])
         print('\nsetting %d' % s)
-        print('| | E | %g E | change / standard error |' % args.factor)
-        print('|---|---|---|---|')
+        print('| | E | %g E | change / standard error | change / scatter |'
+              % args.factor)
+        print('|---|---|---|---|---|')
+
+        def row(label, a, b, digits):
+            sd = math.sqrt((a[1]**2 + b[1]**2)/2)
+            se = sd*math.sqrt(2/args.seeds)
+            nan = float('nan')
+            print('| %s | %.*f +- %.*f | %.*f +- %.*f | %+.1f | %+.1f |'
+                  % (label, digits, a[0], digits, a[1], digits, b[0],
+                     digits, b[1], (b[0] - a[0])/se if se > 0 else nan,
+                     (b[0] - a[0])/sd if sd > 0 else nan))
+
         for pocket in ('lower', 'upper'):
-            a = stats([1e3*p[pocket] for p in res['E']['pockets']])
-            b = stats([1e3*p[pocket] for p in res['stiff']['pockets']])
-            se = math.sqrt((a[1]**2 + b[1]**2)/args.seeds)
-            print('| %s pocket [g] | %.2f +- %.2f | %.2f +- %.2f | %+.1f |'
-                  % (pocket, a[0], a[1], b[0], b[1],
-                     (b[0] - a[0])/se if se > 0 else float('nan')))
-        a = stats([1e3*v for v in res['E']['injected']])
-        b = stats([1e3*v for v in res['stiff']['injected']])
-        se = math.sqrt((a[1]**2 + b[1]**2)/args.seeds)
-        print('| sand injected [g] | %.1f +- %.1f | %.1f +- %.1f | %+.1f |'
-              % (a[0], a[1], b[0], b[1],
-                 (b[0] - a[0])/se if se > 0 else float('nan')))
+            row('%s pocket [g]' % pocket,
+                stats([1e3*p[pocket] for p in res['E']['pockets']]),
+                stats([1e3*p[pocket] for p in res['stiff']['pockets']]), 2)
+        for key, label in (('injected', 'sand injected [g]'),
+                           ('held', 'sand held back at the slot [g]')):
+            row(label, stats([1e3*v for v in res['E'][key]]),
+                stats([1e3*v for v in res['stiff'][key]]), 1)
         for i, what in ((0, 'largest'), (1, 'mean')):
-            print('| %s overlap/radius | %.3f | %.3f | |'
+            print('| %s overlap/radius | %.3f | %.3f | | |'
                   % (what, max(o[i] for o in res['E']['overlap']),
                      max(o[i] for o in res['stiff']['overlap'])))
         ratio = [b/a for a, b in zip(res['E']['cpu'], res['stiff']['cpu'])]
-        print('| solver CPU time [s] | %.0f | %.0f | %.2f times |'
+        print('| solver CPU time [s] | %.0f | %.0f | %.2f times | |'
               % (stats(res['E']['cpu'])[0], stats(res['stiff']['cpu'])[0],
                  sum(ratio)/len(ratio)))
 

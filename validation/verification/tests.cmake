@@ -16,7 +16,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 foreach(check normalImpact obliqueImpact rolling cohesion
         badInput restart parallel terminalSpeed ventFlow packedBed
         ventBadInput disamaticVents engines ventWall cavityMass
-        patternShot patternLibrary)
+        patternShot patternLibrary slotPlug)
     add_test(NAME verification.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
@@ -28,7 +28,7 @@ endforeach()
 # (greenSandFast selected in each cloud by verification.py): both engines
 # must pass the same references
 foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
-        badInput restart parallel coupledShot fluidisedBed)
+        badInput restart parallel coupledShot fluidisedBed slotPlug)
     add_test(NAME verification.greenSandFast.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)

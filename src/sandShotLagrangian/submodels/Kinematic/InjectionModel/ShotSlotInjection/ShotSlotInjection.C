@@ -223,7 +223,18 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
             0.2
         )
     ),
-    warnedLongStep_(false)
+    warnedLongStep_(false),
+    plugImpact_(this->coeffDict().getOrDefault("plugImpact", true)),
+    struckParticles_
+    (
+        this->template getModelProperty<label>("struckParticles")
+    ),
+    plugMomentum_(this->template getModelProperty<scalar>("plugMomentum")),
+    enteringMomentum_
+    (
+        this->template getModelProperty<scalar>("enteringMomentum")
+    ),
+    pendingMomentum_(0)
 {
     const dictionary& d = this->coeffDict();
 
@@ -429,7 +440,12 @@ Foam::ShotSlotInjection<CloudType>::ShotSlotInjection
     heldLayers_(im.heldLayers_),
     largestAdvance_(im.largestAdvance_),
     maxLayerAdvance_(im.maxLayerAdvance_),
-    warnedLongStep_(false)
+    warnedLongStep_(false),
+    plugImpact_(im.plugImpact_),
+    struckParticles_(im.struckParticles_),
+    plugMomentum_(im.plugMomentum_),
+    enteringMomentum_(im.enteringMomentum_),
+    pendingMomentum_(0)
 {}
 
 
@@ -453,6 +469,11 @@ Foam::label Foam::ShotSlotInjection<CloudType>::parcelsToInject
     progress(time1, layers1_, distance1_);
     const scalar advance = (distance1_ - distance0_)/diameter_;
     largestAdvance_ = max(largestAdvance_, advance);
+
+    if (plugImpact_ && distance1_ > distance0_)
+    {
+        strikeFreeParticles(time1);
+    }
 
     label newLayers =
         label(std::floor(layers1_)) - label(std::floor(layers0_));
@@ -544,17 +565,11 @@ void Foam::ShotSlotInjection<CloudType>::setProperties
     typename CloudType::parcelType& parcel
 )
 {
-    scalar speed = layerSpeed_;
-    if (mode_ == shotMode::pressureDriven)
-    {
-        speed = airSpeed();
-    }
-    else if (mode_ != shotMode::hopperPressure)
-    {
-        speed = speed_->value(time - this->SOI_);
-    }
-
+    const scalar speed = layerSpeed(time - this->SOI_);
     parcel.U() = speed*direction_;
+    pendingMomentum_ +=
+        this->owner().constProps().rho0()
+       *constant::mathematical::pi/6*pow3(diameter_)*speed;
     parcel.d() = diameter_;
 }
 
@@ -564,12 +579,19 @@ void Foam::ShotSlotInjection<CloudType>::info(Ostream& os)
 {
     InjectionModel<CloudType>::info(os);
 
+    enteringMomentum_ += returnReduce(pendingMomentum_, sumOp<scalar>());
+    pendingMomentum_ = 0;
+
     // The drive's sand the slot has held back so far (its layers waited
     // for the sand below to move on): injected + held = the drive's
     os  << "    Sand held back at the slot      = "
         << heldLayers_*layerMass() << nl
         << "    Largest layer advance a step    = " << largestAdvance_
-        << " diameters (maxLayerAdvance " << maxLayerAdvance_ << ")" << nl;
+        << " diameters (maxLayerAdvance " << maxLayerAdvance_ << ")" << nl
+        << "    Particles struck by the plug    = " << struckParticles_
+        << ", momentum given " << plugMomentum_ << " kg m/s ("
+        << 100*plugMomentum_/max(enteringMomentum_, VSMALL)
+        << " % of the sand's entering)" << nl;
 
     if
     (
@@ -588,6 +610,9 @@ void Foam::ShotSlotInjection<CloudType>::info(Ostream& os)
     {
         this->setModelProperty("heldLayers", heldLayers_);
         this->setModelProperty("largestAdvance", largestAdvance_);
+        this->setModelProperty("struckParticles", struckParticles_);
+        this->setModelProperty("plugMomentum", plugMomentum_);
+        this->setModelProperty("enteringMomentum", enteringMomentum_);
     }
 }
 
@@ -621,39 +646,152 @@ void Foam::ShotSlotInjection<CloudType>::warnLongStep
 
 
 template<class CloudType>
-bool Foam::ShotSlotInjection<CloudType>::slotOccupied() const
+Foam::scalar Foam::ShotSlotInjection<CloudType>::layerSpeed
+(
+    const scalar t
+) const
 {
-    const scalar length1 = mag(span1_);
-    const scalar length2 = mag(span2_);
-    const vector e1(span1_/length1);
-    const vector e2(span2_/length2);
-    const scalar margin = 0.5*diameter_;
+    switch (mode_)
+    {
+        case shotMode::pressureDriven: return airSpeed();
+        case shotMode::hopperPressure: return layerSpeed_;
+        default: return speed_->value(t);
+    }
+}
 
+
+template<class CloudType>
+Foam::scalar Foam::ShotSlotInjection<CloudType>::gateReach() const
+{
     // A new particle sits 0.5 d + its advance (at most the step's) below
     // the slot plane: one closer than a diameter below it would overlap.
     // (Taking the sand where it will be at the step's end instead lets the
     // layers in closer: the stream under the slot packs and jams, 296 g
     // a shot on 180 us steps and 388 g on 90 us, against 376 and 398 g.)
-    const scalar reach = 1.5*diameter_ + max(distance1_ - distance0_, 0);
+    return 1.5*diameter_ + max(distance1_ - distance0_, 0);
+}
+
+
+template<class CloudType>
+bool Foam::ShotSlotInjection<CloudType>::inMouth
+(
+    const vector& position,
+    const scalar reach,
+    const scalar margin
+) const
+{
+    const vector r(position - origin_);
+    const scalar depth = r & direction_;
+    if (depth >= reach || depth <= -diameter_)
+    {
+        return false;
+    }
+    const scalar length1 = mag(span1_), length2 = mag(span2_);
+    const scalar a = r & (span1_/length1);
+    const scalar b = r & (span2_/length2);
+    return
+        a > -margin && a < length1 + margin
+     && b > -margin && b < length2 + margin;
+}
+
+
+template<class CloudType>
+void Foam::ShotSlotInjection<CloudType>::strikeFreeParticles(const scalar t)
+{
+    const scalar speed = layerSpeed(t);
+    if (speed <= 0)
+    {
+        return;
+    }
+    const scalar reach = gateReach();
+    const scalar margin = 0.5*diameter_;
+
+    // The particles a struck one could touch: the mouth and a diameter
+    // around it, from every processor (a few layers' worth)
+    DynamicList<vector> localX;
+    DynamicList<scalar> localR;
+    DynamicList<typename CloudType::parcelType*> candidates;
+    for (typename CloudType::parcelType& p : this->owner())
+    {
+        if (!inMouth(p.position(), reach + diameter_, margin + diameter_))
+        {
+            continue;
+        }
+        localX.append(p.position());
+        localR.append(0.5*p.d());
+        if (inMouth(p.position(), reach, margin) && (p.U() & direction_) < speed)
+        {
+            candidates.append(&p);
+        }
+    }
+    List<List<vector>> allX(Pstream::nProcs());
+    List<List<scalar>> allR(Pstream::nProcs());
+    allX[Pstream::myProcNo()] = localX;
+    allR[Pstream::myProcNo()] = localR;
+    Pstream::gatherList(allX);
+    Pstream::scatterList(allX);
+    Pstream::gatherList(allR);
+    Pstream::scatterList(allR);
+
+    label struck = 0;
+    scalar momentum = 0;
+    for (typename CloudType::parcelType* pp : candidates)
+    {
+        typename CloudType::parcelType& p = *pp;
+        const vector x(p.position());
+        const scalar r = 0.5*p.d();
+
+        // Resting on the sand below (touching a particle deeper in): the
+        // stream is backed up to the slot, the plug cannot drive it on
+        bool supported = false;
+        forAll(allX, proci)
+        {
+            forAll(allX[proci], k)
+            {
+                const vector dx(allX[proci][k] - x);
+                if
+                (
+                    (dx & direction_) > SMALL*diameter_
+                 && magSqr(dx) < sqr(r + allR[proci][k])
+                )
+                {
+                    supported = true;
+                    break;
+                }
+            }
+            if (supported)
+            {
+                break;
+            }
+        }
+        if (!supported)
+        {
+            // The plug, the hopper's sand column, outweighs a cluster: a
+            // plastic impact leaves the cluster with the plug's speed
+            const scalar kick = speed - (p.U() & direction_);
+            p.U() += kick*direction_;
+            momentum += p.nParticle()*p.mass()*kick;
+            ++struck;
+        }
+    }
+    struckParticles_ += returnReduce(struck, sumOp<label>());
+    plugMomentum_ += returnReduce(momentum, sumOp<scalar>());
+}
+
+
+template<class CloudType>
+bool Foam::ShotSlotInjection<CloudType>::slotOccupied() const
+{
+    const scalar reach = gateReach();
+    const scalar margin = 0.5*diameter_;
 
     bool occupied = false;
     for (const typename CloudType::parcelType& p : this->owner())
     {
-        const vector r(p.position() - origin_);
-        const scalar depth = r & direction_;
-        if (depth < reach && depth > -diameter_)
+        if (inMouth(p.position(), reach, margin))
         {
-            const scalar a = r & e1;
-            const scalar b = r & e2;
-            if
-            (
-                a > -margin && a < length1 + margin
-             && b > -margin && b < length2 + margin
-            )
-            {
-                occupied = true;
-                break;
-            }
+            occupied = true;
+            break;
         }
     }
     return returnReduce(occupied, orOp<bool>());

@@ -66,6 +66,22 @@ Description
     Without this a full slot took new layers on top of resting sand, with
     overlaps up to 1.97 radii (contactOverlap).
 
+    The plug strikes what lies in its way (plugImpact, default true): a
+    particle in the slot's mouth (where the gate looks) that moves into the
+    chamber slower than the layers and touches no particle deeper in is
+    set moving at the layer speed along the direction, its other
+    components kept. The plug is the hopper's sand column coming out of
+    the slot, far heavier than a cluster, so a plastic impact leaves the
+    cluster with the plug's speed. Without it a cluster thrown back into
+    the mouth by a rebound in the stream lingered there, rising and
+    falling back under gravity, and kept the whole slot shut meanwhile
+    (15-20 ms a time): the chamber's shot at 100 times the sand's modulus
+    lost 155-259 g of its 490 g that way (setting 3, 2026-12-22); with
+    the plug the slot holds back 57-70 g from E to 100 E. A particle resting on the sand below (the stream backed
+    up to the slot, the chamber full under it) is not struck: the layer
+    waits. The log gives the strikes and the momentum they gave, as a
+    share of the momentum the sand entered with.
+
     The sand entering displaces air: the part of the next layer that has
     crossed the slot plane (the fraction of the progress past the last
     whole layer) is counted at its lattice sites' cells by
@@ -94,6 +110,8 @@ Usage
         jitter          0.5;            // in [0, 1]
         maxLayerAdvance 0.2;            // of the diameter, a step (default)
         seed            0;              // of the jitter (default 0)
+        plugImpact      true;           // strike the mouth's free particles
+                                        // (default true)
         speed           table ((0 4) (0.3 4));   // [m/s]
 
         // mode massFlow: also
@@ -203,6 +221,18 @@ private:
         scalar maxLayerAdvance_;
         bool warnedLongStep_;
 
+        //- Whether the plug strikes the free particles in the slot's mouth
+        //  (plugImpact, default on); the strikes, the momentum they gave
+        //  and the momentum the sand entered with [kg m/s] (kept over
+        //  restarts)
+        bool plugImpact_;
+        label struckParticles_;
+        scalar plugMomentum_;
+        scalar enteringMomentum_;
+
+        //- This processor's entering momentum since the last info
+        scalar pendingMomentum_;
+
 
     // Private Member Functions
 
@@ -225,6 +255,28 @@ private:
         //- The gate held a layer on a step whose advance (over the
         //  diameter) is above maxLayerAdvance: warn, once
         void warnLongStep(const scalar time1, const scalar advance);
+
+        //- Speed of the layers entering at time t (from SOI) [m/s]
+        scalar layerSpeed(const scalar t) const;
+
+        //- How deep below the slot plane a new layer's particles reach
+        //  into the sand below: 1.5 d plus the step's advance
+        scalar gateReach() const;
+
+        //- Whether a position lies in the slot's mouth: above depth reach
+        //  (and less than a diameter above the plane), over the slot's
+        //  cross-section widened by margin on each side
+        bool inMouth
+        (
+            const vector& position,
+            const scalar reach,
+            const scalar margin
+        ) const;
+
+        //- The plug strikes the particles in the mouth that are slower
+        //  than it and touch no particle deeper in: they leave at the
+        //  layer speed (all processors' particles looked at)
+        void strikeFreeParticles(const scalar t);
 
         //- Whether a particle (any processor) lies where the next layer
         //  would be placed
