@@ -18,6 +18,8 @@ runs the default chamber (run/disamatic, the air coupled) at E and at
   shot pooled over the two moduli): within 1, the modulus moves a pocket
   less than one shot differs from another;
 - the sand injected (the shot itself) and the sand the slot held back;
+- how dense the packed sand is: the mean bulk density of the chamber's
+  300 densest cells at the end (sandBulkDensity);
 - the largest and the mean contact overlap over radius (overlap.dat);
 - the cost: the solver's CPU time (ExecutionTime) at the stiffer modulus
   over the softened one's, run for run.
@@ -36,6 +38,7 @@ import math
 import os
 import re
 import shutil
+import struct
 import subprocess
 import sys
 
@@ -62,6 +65,26 @@ def held_back(work, run):
     with open(log) as f:
         return float(re.findall(r'Sand held back at the slot\s+= (\S+)',
                                 f.read())[-1])
+
+
+def densest_cells(work, run, count=300):
+    """The mean bulk density [kg/m^3] of the count densest cells at the
+    run's last time (sandBulkDensity, written binary or ascii): how dense
+    the packed sand is."""
+    case = os.path.join(work, 'runs', run)
+    last = max((d for d in os.listdir(case) if re.match(r'^[0-9.]+$', d)),
+               key=float)
+    with open(os.path.join(case, last, 'sandBulkDensity'), 'rb') as f:
+        data = f.read()
+    start = data.index(b'internalField')
+    m = re.compile(rb'\n(\d+)\s*\n\(').search(data, start)
+    n = int(m.group(1))
+    if b'binary' in data[:start]:
+        values = struct.unpack_from('<%dd' % n, data, m.end())
+    else:
+        values = [float(v) for v in data[m.end():].split()[:n]]
+    densest = sorted(values)[-count:]
+    return sum(densest)/len(densest)
 
 
 def overlap(work, run):
@@ -119,6 +142,7 @@ def main():
                 pockets=[D.pockets(f, r) for r in runs],
                 injected=[D.injected(f, r) for r in runs],
                 held=[held_back(f, r) for r in runs],
+                densest=[densest_cells(f, r) for r in runs],
                 overlap=[overlap(f, r) for r in runs],
                 cpu=[execution_time(f, r) for r in runs])
         print('\nsetting %d' % s)
@@ -143,6 +167,8 @@ def main():
                            ('held', 'sand held back at the slot [g]')):
             row(label, stats([1e3*v for v in res['E'][key]]),
                 stats([1e3*v for v in res['stiff'][key]]), 1)
+        row('the 300 densest cells\' sand [kg/m^3]',
+            stats(res['E']['densest']), stats(res['stiff']['densest']), 0)
         for i, what in ((0, 'largest'), (1, 'mean')):
             print('| %s overlap/radius | %.3f | %.3f | | |'
                   % (what, max(o[i] for o in res['E']['overlap']),
