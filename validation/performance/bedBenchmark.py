@@ -106,19 +106,73 @@ def geometry(case, n):
     return (4*a*s, a*s, 2*a*s + 2*D), centres
 
 
+def descendants(pid):
+    """The process ids under pid (its children, theirs, ...)."""
+    parent = {}
+    for entry in os.listdir('/proc'):
+        if entry.isdigit():
+            try:
+                with open('/proc/%s/stat' % entry) as f:
+                    fields = f.read().rsplit(')', 1)[1].split()
+                parent[int(entry)] = int(fields[1])
+            except (OSError, IndexError, ValueError):
+                pass
+    found, frontier = [], [pid]
+    while frontier:
+        p = frontier.pop()
+        kids = [c for c, pp in parent.items() if pp == p]
+        found += kids
+        frontier += kids
+    return found
+
+
+def private_peak(pid, done, peak):
+    """Poll the processes under pid every 50 ms until done is set: the
+    largest private (anonymous) resident set of any of them [kB], peak[0].
+    The resident set that /usr/bin/time reports also counts the pages of
+    the shared libraries a process has touched (OpenFOAM's take about 90
+    MB), which the page cache shares between processes."""
+    polls, pids = 0, []
+    while not done.is_set():
+        if not pids or polls % 20 == 0:
+            # the process tree once a second (mpirun starts its ranks late)
+            pids = descendants(pid)
+        polls += 1
+        for p in pids:
+            try:
+                with open('/proc/%d/status' % p) as f:
+                    m = re.search(r'^RssAnon:\s+(\d+) kB', f.read(), re.M)
+                if m:
+                    peak[0] = max(peak[0], int(m.group(1)))
+            except OSError:
+                pass
+        done.wait(0.05)
+
+
 def sh(cmd, cwd, log=None):
-    proc = subprocess.run(['/usr/bin/time', '-v'] + cmd, cwd=cwd, env=ENV,
-                          text=True, stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT)
+    """Run cmd under /usr/bin/time -v: (output, peak resident set of its
+    largest process [MB], peak private resident set of any [MB])."""
+    import threading
+    proc = subprocess.Popen(['/usr/bin/time', '-v'] + cmd, cwd=cwd, env=ENV,
+                            text=True, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT)
+    done, peak = threading.Event(), [0]
+    sampler = threading.Thread(target=private_peak,
+                               args=(proc.pid, done, peak))
+    sampler.start()
+    stdout = proc.communicate()[0]
+    done.set()
+    sampler.join()
     if log:
         with open(os.path.join(cwd, log), 'w') as f:
-            f.write(proc.stdout)
+            f.write(stdout)
     if proc.returncode != 0:
-        print(proc.stdout[-3000:])
+        print(stdout[-3000:])
         raise SystemExit('%s failed in %s' % (' '.join(cmd), cwd))
     rss = re.findall(r'Maximum resident set size \(kbytes\): (\d+)',
-                     proc.stdout)
-    return proc.stdout, (int(rss[-1])/1024 if rss else float('nan'))
+                     stdout)
+    return (stdout, (int(rss[-1])/1024 if rss else float('nan')),
+            peak[0]/1024 if peak[0] else float('nan'))
 
 
 FOAM_HEADER = '''FoamFile
@@ -263,7 +317,7 @@ def run_foam(path, ranks):
     cmd = ['sandShotFoam'] if ranks == 1 else [
         'mpirun', '--oversubscribe', '-np', str(ranks), 'sandShotFoam',
         '-parallel']
-    out, rss = sh(cmd, path, 'log.sandShotFoam')
+    out, rss, anon = sh(cmd, path, 'log.sandShotFoam')
     # the solver's wall clock at each step's end (microseconds; the
     # ExecutionTime line's CPU seconds are printed to 10 ms)
     times = [float(x) for x in re.findall(r'^stepClock: wall (\S+) s', out,
@@ -279,7 +333,7 @@ def run_foam(path, ranks):
                           out)[-1])
     ke += float(re.findall(r'Rotational kinetic energy\s+= ([0-9.e+-]+)',
                            out)[-1])
-    return steps, seconds, rss, ke, foam_coordination(path)
+    return steps, seconds, rss, anon, ke, foam_coordination(path)
 
 
 def foam_coordination(path):
@@ -379,13 +433,13 @@ def run_liggghts(path, ranks):
     cmd = ['liggghts', '-in', 'in.bed', '-log', 'log.liggghts']
     if ranks > 1:
         cmd = ['mpirun', '--oversubscribe', '-np', str(ranks)] + cmd
-    out, rss = sh(cmd, path)
+    out, rss, anon = sh(cmd, path)
     loop = re.findall(r'Loop time of ([0-9.e+-]+) on \d+ procs for (\d+) '
                       r'steps with (\d+) atoms', out)[-1]
     thermo = re.findall(r'^\s+(\d+)\s+(\d+)\s+([0-9.e+-]+)\s+([0-9.e+-]+)'
                         r'\s+([0-9.e+-]+)\s+([0-9.e+-]+)\s*$', out, re.M)[-1]
     ke = float(thermo[2]) + float(thermo[3])
-    return int(loop[1]), float(loop[0]), rss, ke, float(thermo[4])
+    return int(loop[1]), float(loop[0]), rss, anon, ke, float(thermo[4])
 
 
 def ensure_liggghts():
@@ -454,21 +508,23 @@ def main():
                                           args.subSteps, args.cellSize,
                                           args.balance)
                         r = run_foam(path, np_)
-                    steps, seconds, rss, ke, cn = r
+                    steps, seconds, rss, anon, ke, cn = r
                     rate = count*steps/seconds
                     results.setdefault((code, n, np_), []).append(
-                        (rate, seconds/steps, rss, ke, cn, count))
+                        (rate, seconds/steps, rss, ke, cn, count, anon))
                     print('%-8s N=%-7d ranks=%d run %d: %.3g particle-steps/s,'
-                          ' %.3g s/step, %.0f MB, KE %.3g J, CN %.2f'
+                          ' %.3g s/step, %.0f MB (private %.0f MB), KE %.3g '
+                          'J, CN %.2f'
                           % (code, count, np_, rep + 1, rate, seconds/steps,
-                             rss, ke, cn), flush=True)
+                             rss, anon, ke, cn), flush=True)
     names = {'fast': 'sandShotFoam greenSandFast',
              'green': 'sandShotFoam greenSandPair',
              'stock': 'OpenFOAM pairSpringSliderDashpot',
              'liggghts': 'LIGGGHTS 3.8'}
     lines = ['| code | N | ranks | particle-steps/s | s/step | peak MB/rank |'
-             ' MB per 1000 particles | KE end [J] | CN end | vs LIGGGHTS |',
-             '|---|---|---|---|---|---|---|---|---|---|']
+             ' MB per 1000 particles | private MB/rank | private MB per '
+             '1000 particles | KE end [J] | CN end | vs LIGGGHTS |',
+             '|---|---|---|---|---|---|---|---|---|---|---|---|']
     for (code, n, np_), runs in sorted(results.items(),
                                        key=lambda kv: (kv[0][1], kv[0][2],
                                                        kv[0][0])):
@@ -477,11 +533,11 @@ def main():
         ratio = (med(0)/statistics.median(r[0] for r in ref)) if ref \
             else float('nan')
         count = runs[0][5]
-        lines.append('| %s | %d | %d | %.3g | %.3g | %.0f | %.2f | %.3g | '
-                     '%.2f | %.3f |' % (names[code], count, np_, med(0),
-                                        med(1), med(2),
-                                        1000*med(2)*np_/count, med(3),
-                                        med(4), ratio))
+        lines.append('| %s | %d | %d | %.3g | %.3g | %.0f | %.2f | %.0f | '
+                     '%.2f | %.3g | %.2f | %.3f |'
+                     % (names[code], count, np_, med(0), med(1), med(2),
+                        1000*med(2)*np_/count, med(6),
+                        1000*med(6)*np_/count, med(3), med(4), ratio))
     table = '\n'.join(lines)
     stamp = datetime.date.today().isoformat()
     out = os.path.join(BUILD, 'results-%s-%s.md' % (args.case, stamp))
