@@ -178,6 +178,19 @@ int main(int argc, char *argv[])
 
     Info<< "timeSplit: sand " << sandSeconds << " s, air " << airSeconds
         << " s (CPU, this process)" << nl << endl;
+    if (Pstream::parRun())
+    {
+        // The ranks' shares: a rank waiting for another counts the wait as
+        // CPU (MPI polls), so the spread of the sand's time and of the
+        // particles says how well the sand is balanced
+        Info<< "timeSplit ranks: sand "
+            << returnReduce(sandSeconds, minOp<scalar>()) << "-"
+            << returnReduce(sandSeconds, maxOp<scalar>()) << " s, air "
+            << returnReduce(airSeconds, minOp<scalar>()) << "-"
+            << returnReduce(airSeconds, maxOp<scalar>()) << " s, particles "
+            << returnReduce(sandCloud.size(), minOp<label>()) << "-"
+            << returnReduce(sandCloud.size(), maxOp<label>()) << nl << endl;
+    }
 
     Info<< "End\n" << endl;
 
