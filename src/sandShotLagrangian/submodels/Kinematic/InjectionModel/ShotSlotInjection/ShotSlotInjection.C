@@ -470,14 +470,15 @@ Foam::label Foam::ShotSlotInjection<CloudType>::parcelsToInject
     const scalar advance = (distance1_ - distance0_)/diameter_;
     largestAdvance_ = max(largestAdvance_, advance);
 
-    if (plugImpact_ && distance1_ > distance0_)
-    {
-        strikeFreeParticles(time1);
-    }
+    // The strike's walk of the cloud also finds whether the mouth is
+    // occupied (it moves no particle): the gate then needs no walk of its
+    // own
+    const bool striking = plugImpact_ && distance1_ > distance0_;
+    const bool occupied = striking ? strikeFreeParticles(time1) : false;
 
     label newLayers =
         label(std::floor(layers1_)) - label(std::floor(layers0_));
-    if (newLayers > 0 && slotOccupied())
+    if (newLayers > 0 && (striking ? occupied : slotOccupied()))
     {
         warnLongStep(time1, advance);
         // The sand below the slot has not moved on: this step's progress
@@ -696,12 +697,12 @@ bool Foam::ShotSlotInjection<CloudType>::inMouth
 
 
 template<class CloudType>
-void Foam::ShotSlotInjection<CloudType>::strikeFreeParticles(const scalar t)
+bool Foam::ShotSlotInjection<CloudType>::strikeFreeParticles(const scalar t)
 {
     const scalar speed = layerSpeed(t);
     if (speed <= 0)
     {
-        return;
+        return slotOccupied();
     }
     const scalar reach = gateReach();
     const scalar margin = 0.5*diameter_;
@@ -711,17 +712,23 @@ void Foam::ShotSlotInjection<CloudType>::strikeFreeParticles(const scalar t)
     DynamicList<vector> localX;
     DynamicList<scalar> localR;
     DynamicList<typename CloudType::parcelType*> candidates;
+    bool occupied = false;
     for (typename CloudType::parcelType& p : this->owner())
     {
-        if (!inMouth(p.position(), reach + diameter_, margin + diameter_))
+        const vector x(p.position());
+        if (!inMouth(x, reach + diameter_, margin + diameter_))
         {
             continue;
         }
-        localX.append(p.position());
+        localX.append(x);
         localR.append(0.5*p.d());
-        if (inMouth(p.position(), reach, margin) && (p.U() & direction_) < speed)
+        if (inMouth(x, reach, margin))
         {
-            candidates.append(&p);
+            occupied = true;
+            if ((p.U() & direction_) < speed)
+            {
+                candidates.append(&p);
+            }
         }
     }
     List<List<vector>> allX(Pstream::nProcs());
@@ -776,6 +783,7 @@ void Foam::ShotSlotInjection<CloudType>::strikeFreeParticles(const scalar t)
     }
     struckParticles_ += returnReduce(struck, sumOp<label>());
     plugMomentum_ += returnReduce(momentum, sumOp<scalar>());
+    return returnReduce(occupied, orOp<bool>());
 }
 
 

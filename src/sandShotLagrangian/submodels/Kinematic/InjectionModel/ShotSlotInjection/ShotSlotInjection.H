@@ -275,8 +275,10 @@ private:
 
         //- The plug strikes the particles in the mouth that are slower
         //  than it and touch no particle deeper in: they leave at the
-        //  layer speed (all processors' particles looked at)
-        void strikeFreeParticles(const scalar t);
+        //  layer speed (all processors' particles looked at). Returns
+        //  whether a particle (any processor) lies in the mouth, as
+        //  slotOccupied
+        bool strikeFreeParticles(const scalar t);
 
         //- Whether a particle (any processor) lies where the next layer
         //  would be placed
