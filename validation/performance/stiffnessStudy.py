@@ -38,7 +38,6 @@ import math
 import os
 import re
 import shutil
-import struct
 import subprocess
 import sys
 
@@ -74,15 +73,7 @@ def densest_cells(work, run, count=300):
     case = os.path.join(work, 'runs', run)
     last = max((d for d in os.listdir(case) if re.match(r'^[0-9.]+$', d)),
                key=float)
-    with open(os.path.join(case, last, 'sandBulkDensity'), 'rb') as f:
-        data = f.read()
-    start = data.index(b'internalField')
-    m = re.compile(rb'\n(\d+)\s*\n\(').search(data, start)
-    n = int(m.group(1))
-    if b'binary' in data[:start]:
-        values = struct.unpack_from('<%dd' % n, data, m.end())
-    else:
-        values = [float(v) for v in data[m.end():].split()[:n]]
+    values = V.internal_field(case, last, 'sandBulkDensity')
     densest = sorted(values)[-count:]
     return sum(densest)/len(densest)
 

@@ -290,10 +290,21 @@ def time_series(case, name, folder='sandShot'):
 
 
 def internal_field(case, time, name):
-    """Cell values of a written field: floats (scalar) or float tuples."""
+    """Cell values of a written field: floats (scalar) or float tuples;
+    a binary-written field's scalars (format binary, e.g. run/disamatic)."""
     import re
-    with open(os.path.join(case, time, name)) as f:
-        text = f.read()
+    import struct
+    with open(os.path.join(case, time, name), 'rb') as f:
+        data = f.read()
+    start = data.index(b'internalField')
+    if re.search(rb'format\s+binary;', data[:start]):
+        if b'List<scalar>' not in data[start:start + 64]:
+            raise ValueError('%s/%s: only binary scalar fields are read'
+                             % (time, name))
+        m = re.compile(rb'\n(\d+)\s*\n\(').search(data, start)
+        return list(struct.unpack_from('<%dd' % int(m.group(1)), data,
+                                       m.end()))
+    text = data.decode()
     body = text[text.index('internalField'):]
     uniform = re.match(r'internalField\s+uniform\s+(\(?[^;]*\)?);', body)
     if uniform:
