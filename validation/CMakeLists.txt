@@ -1,6 +1,7 @@
 # sandShotFoam validation: unit tests of the header-only contact-law kernel
-# (src/contactLaw), the discrepancy fit and the vent plugs' geometry, built
-# with CMake and run with ctest, independently of OpenFOAM and wmake.
+# (src/contactLaw), the discrepancy fit, the vent plugs' geometry and the
+# solver's log holder, built with CMake and run with ctest, independently of
+# OpenFOAM and wmake.
 #
 #   cmake -S validation -B /tmp/unitbuild
 #   cmake --build /tmp/unitbuild -j2
@@ -70,6 +71,20 @@ target_include_directories(ventPlugAreaTest PRIVATE
 target_compile_options(ventPlugAreaTest PRIVATE -Wall -Wextra)
 target_link_libraries(ventPlugAreaTest PRIVATE ${gtestMain})
 gtest_discover_tests(ventPlugAreaTest TEST_PREFIX "unit."
+    PROPERTIES LABELS unit)
+
+# The solver's log holder (applications/solvers/sandShotFoam/bufferedLog,
+# pure C++)
+add_executable(bufferedLogTest unit/bufferedLogTest.C
+    ../applications/solvers/sandShotFoam/bufferedLog/bufferedLog.C)
+set_source_files_properties(unit/bufferedLogTest.C
+    ../applications/solvers/sandShotFoam/bufferedLog/bufferedLog.C
+    PROPERTIES LANGUAGE CXX)
+target_include_directories(bufferedLogTest PRIVATE
+    "${CMAKE_CURRENT_SOURCE_DIR}/../applications/solvers/sandShotFoam/bufferedLog")
+target_compile_options(bufferedLogTest PRIVATE -Wall -Wextra)
+target_link_libraries(bufferedLogTest PRIVATE ${gtestMain})
+gtest_discover_tests(bufferedLogTest TEST_PREFIX "unit."
     PROPERTIES LABELS unit)
 
 # The discrepancy workflow's numerics (src/discrepancyFit, Eigen)

@@ -47,6 +47,7 @@ Usage
 #include "sandShotCloud.H"
 #include "writeParticleSpin.H"
 #include "sandShotReport.H"
+#include "bufferedLog.H"
 
 #include <chrono>
 #include <cstdio>
@@ -75,6 +76,13 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
     #include "createFields.H"
+
+    // The log is written out a few times a second, not at every endl
+    // (bufferedLog.H: under mpirun each write takes a core from a rank)
+    bufferedLog log
+    (
+        runTime.controlDict().lookupOrDefault<scalar>("logFlushInterval", 0.5)
+    );
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -172,6 +180,8 @@ int main(int argc, char *argv[])
             ).count()
         );
         Info<< clock << nl << endl;
+
+        log.endStep();
     }
 
     report.summary();
