@@ -62,6 +62,7 @@ import shutil
 import statistics
 import subprocess
 import sys
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
                                 '..', 'verification'))
@@ -214,7 +215,7 @@ STOCK = '''
 
 
 def foam_case(path, case, n, steps, law, ranks, split, subSteps, cellSize,
-              balance=False):
+              balance=False, legs=1):
     (L, W, H), centres = geometry(case, n)
     h = cellSize*D
     cells = [max(1, int(L/h)), max(1, int(W/h)), max(1, int(H/h))]
@@ -233,7 +234,8 @@ application sandShotFoam; startFrom startTime; startTime 0; stopAt endTime;
 endTime %r; deltaT %r; writeControl timeStep; writeInterval %d;
 purgeWrite 0; writeFormat binary; writePrecision 10; timeFormat general;
 timePrecision 8; runTimeModifiable false;
-''' % (steps*DT, subSteps*DT, steps//subSteps + 1))
+''' % (steps*DT, subSteps*DT,
+       steps//subSteps//legs if legs > 1 else steps//subSteps + 1))
     w('system/fvSchemes', FOAM_HEADER % ('dictionary', 'fvSchemes') + '''
 ddtSchemes { default Euler; } gradSchemes { default Gauss linear; }
 divSchemes { default none; } laplacianSchemes { default Gauss linear corrected; }
@@ -309,31 +311,45 @@ cloudFunctions
     return len(centres)
 
 
-def run_foam(path, ranks):
-    """(DEM steps timed, seconds, peak MB, kinetic energy, coordination)."""
+def run_foam(path, ranks, legs=1, steps=None, subSteps=None):
+    """(DEM steps timed, seconds, peak MB, kinetic energy, coordination,
+    the whole run's wall seconds). legs > 1: runParallelBalanced
+    (etc/sandShotRunFunctions) re-balances the ranks legs - 1 times."""
     for cmd in (['blockMesh'],) + ((['decomposePar', '-force'],)
                                    if ranks > 1 else ()):
         sh(cmd, path, 'log.' + cmd[0])
     cmd = ['sandShotFoam'] if ranks == 1 else [
         'mpirun', '--oversubscribe', '-np', str(ranks), 'sandShotFoam',
         '-parallel']
-    out, rss, anon = sh(cmd, path, 'log.sandShotFoam')
+    if legs > 1:
+        cmd = ['bash', '-c', '. "$WM_PROJECT_DIR"/bin/tools/RunFunctions && '
+               '. "$SANDSHOT_DIR"/etc/sandShotRunFunctions && '
+               'runParallelBalanced %r' % (steps//subSteps//legs*subSteps*DT)]
+    start = time.time()
+    out, rss, anon = sh(cmd, path, 'log.balancedRun' if legs > 1
+                        else 'log.sandShotFoam')
+    whole = time.time() - start
+    if legs > 1:
+        out = open(os.path.join(path, 'log.sandShotFoam')).read()
     # the solver's wall clock at each step's end (microseconds; the
-    # ExecutionTime line's CPU seconds are printed to 10 ms)
-    times = [float(x) for x in re.findall(r'^stepClock: wall (\S+) s', out,
-                                          re.M)]
+    # ExecutionTime line's CPU seconds are printed to 10 ms), leg by leg
+    # (each restarts it); the first steps of the run are not timed
     # Collision sub-steps a fluid step, as each engine reports them
     sub = re.findall(r'^\s+(\d+) move-collide subCycles$', out, re.M) or \
         re.findall(r'greenSandFast: (\d+) sub-steps', out)
     sub = int(sub[-1]) if sub else 1
-    skip = min(2, len(times) - 2)
-    steps = (len(times) - 1 - skip)*sub
-    seconds = times[-1] - times[skip]
+    steps, seconds = 0, 0.0
+    for leg, text in enumerate(out.split('Starting time loop')[1:]):
+        times = [float(x) for x in re.findall(r'^stepClock: wall (\S+) s',
+                                              text, re.M)]
+        skip = min(2 if leg == 0 else 0, len(times) - 2)
+        steps += (len(times) - 1 - skip)*sub
+        seconds += times[-1] - times[skip]
     ke = float(re.findall(r'Linear kinetic energy\s+= ([0-9.e+-]+)',
                           out)[-1])
     ke += float(re.findall(r'Rotational kinetic energy\s+= ([0-9.e+-]+)',
                            out)[-1])
-    return steps, seconds, rss, anon, ke, foam_coordination(path)
+    return steps, seconds, rss, anon, ke, foam_coordination(path), whole
 
 
 def foam_coordination(path):
@@ -433,13 +449,16 @@ def run_liggghts(path, ranks):
     cmd = ['liggghts', '-in', 'in.bed', '-log', 'log.liggghts']
     if ranks > 1:
         cmd = ['mpirun', '--oversubscribe', '-np', str(ranks)] + cmd
+    start = time.time()
     out, rss, anon = sh(cmd, path)
+    whole = time.time() - start
     loop = re.findall(r'Loop time of ([0-9.e+-]+) on \d+ procs for (\d+) '
                       r'steps with (\d+) atoms', out)[-1]
     thermo = re.findall(r'^\s+(\d+)\s+(\d+)\s+([0-9.e+-]+)\s+([0-9.e+-]+)'
                         r'\s+([0-9.e+-]+)\s+([0-9.e+-]+)\s*$', out, re.M)[-1]
     ke = float(thermo[2]) + float(thermo[3])
-    return int(loop[1]), float(loop[0]), rss, anon, ke, float(thermo[4])
+    return (int(loop[1]), float(loop[0]), rss, anon, ke, float(thermo[4]),
+            whole)
 
 
 def ensure_liggghts():
@@ -472,6 +491,11 @@ def main():
     ap.add_argument('--balance', action='store_true',
                     help='decompose by the particles each cell holds at the '
                          'start (decomposePar weightField), not by cells')
+    ap.add_argument('--rebalance', type=int, default=1, metavar='LEGS',
+                    help='on more than one rank, run the OpenFOAM codes in '
+                         'LEGS legs and re-balance the ranks by particle '
+                         'count between them (runParallelBalanced, '
+                         'etc/sandShotRunFunctions); default 1: no re-balance')
     ap.add_argument('--cellSize', type=float, default=4,
                     help='the OpenFOAM mesh\'s cells, in sphere diameters '
                          '(default 4: the machine-sized chamber\'s 8 mm cells '
@@ -503,28 +527,32 @@ def main():
                                               args.steps, np_, args.split)
                         r = run_liggghts(path, np_)
                     else:
+                        legs = args.rebalance if np_ > 1 else 1
                         count = foam_case(path, args.case, n, args.steps,
                                           code, np_, args.split,
                                           args.subSteps, args.cellSize,
-                                          args.balance)
-                        r = run_foam(path, np_)
-                    steps, seconds, rss, anon, ke, cn = r
+                                          args.balance, legs)
+                        r = run_foam(path, np_, legs, args.steps,
+                                     args.subSteps)
+                    steps, seconds, rss, anon, ke, cn, whole = r
                     rate = count*steps/seconds
                     results.setdefault((code, n, np_), []).append(
-                        (rate, seconds/steps, rss, ke, cn, count, anon))
+                        (rate, seconds/steps, rss, ke, cn, count, anon,
+                         whole))
                     print('%-8s N=%-7d ranks=%d run %d: %.3g particle-steps/s,'
                           ' %.3g s/step, %.0f MB (private %.0f MB), KE %.3g '
-                          'J, CN %.2f'
+                          'J, CN %.2f, whole run %.1f s'
                           % (code, count, np_, rep + 1, rate, seconds/steps,
-                             rss, anon, ke, cn), flush=True)
+                             rss, anon, ke, cn, whole), flush=True)
     names = {'fast': 'sandShotFoam greenSandFast',
              'green': 'sandShotFoam greenSandPair',
              'stock': 'OpenFOAM pairSpringSliderDashpot',
              'liggghts': 'LIGGGHTS 3.8'}
     lines = ['| code | N | ranks | particle-steps/s | s/step | peak MB/rank |'
              ' MB per 1000 particles | private MB/rank | private MB per '
-             '1000 particles | KE end [J] | CN end | vs LIGGGHTS |',
-             '|---|---|---|---|---|---|---|---|---|---|---|---|']
+             '1000 particles | KE end [J] | CN end | vs LIGGGHTS |'
+             ' whole run [s] |',
+             '|---|---|---|---|---|---|---|---|---|---|---|---|---|']
     for (code, n, np_), runs in sorted(results.items(),
                                        key=lambda kv: (kv[0][1], kv[0][2],
                                                        kv[0][0])):
@@ -534,18 +562,22 @@ def main():
             else float('nan')
         count = runs[0][5]
         lines.append('| %s | %d | %d | %.3g | %.3g | %.0f | %.2f | %.0f | '
-                     '%.2f | %.3g | %.2f | %.3f |'
+                     '%.2f | %.3g | %.2f | %.3f | %.1f |'
                      % (names[code], count, np_, med(0), med(1), med(2),
                         1000*med(2)*np_/count, med(6),
-                        1000*med(6)*np_/count, med(3), med(4), ratio))
+                        1000*med(6)*np_/count, med(3), med(4), ratio,
+                        med(7)))
     table = '\n'.join(lines)
     stamp = datetime.date.today().isoformat()
     out = os.path.join(BUILD, 'results-%s-%s.md' % (args.case, stamp))
     with open(out, 'w') as f:
         f.write('# %s benchmark, %s (%d steps, median of %d runs, ranks '
-                'split along %s%s, OpenFOAM cells of %g diameters)\n\n%s\n'
+                'split along %s%s%s, OpenFOAM cells of %g diameters)\n\n'
+                '%s\n'
                 % (args.case, stamp, args.steps, args.repeats, args.split,
                    ' by the particles (weightField)' if args.balance else '',
+                   ', re-balanced between %d legs' % args.rebalance
+                   if args.rebalance > 1 else '',
                    args.cellSize, table))
     print('\n' + table + '\n\nwritten to %s' % out)
 

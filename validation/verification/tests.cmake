@@ -28,7 +28,8 @@ endforeach()
 # (greenSandFast selected in each cloud by verification.py): both engines
 # must pass the same references
 foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
-        badInput restart parallel coupledShot fluidisedBed slotPlug)
+        badInput restart parallel coupledShot fluidisedBed slotPlug
+        rebalance)
     add_test(NAME verification.greenSandFast.${check}
         COMMAND ${Python3_EXECUTABLE}
             ${CMAKE_CURRENT_SOURCE_DIR}/verification/${check}.py)
@@ -37,7 +38,8 @@ foreach(check normalImpact obliqueImpact rolling cohesion settlingBed
         ENVIRONMENT SANDSHOT_COLLISION_MODEL=greenSandFast)
 endforeach()
 set_tests_properties(verification.greenSandFast.parallel
-    verification.greenSandFast.coupledShot PROPERTIES PROCESSORS 2)
+    verification.greenSandFast.coupledShot
+    verification.greenSandFast.rebalance PROPERTIES PROCESSORS 2)
 
 # The long checks first, so that ctest -j2 runs them side by side
 # disamaticVents: 12 shots of the default chamber and 2 at the test size,

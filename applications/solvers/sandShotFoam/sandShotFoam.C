@@ -86,6 +86,15 @@ int main(int argc, char *argv[])
 
     // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+    if (Pstream::parRun())
+    {
+        // The sand's share of each rank as the run starts (sandShotBalance
+        // predicts it when it re-balances a run)
+        Info<< "Particles a rank at the start: "
+            << returnReduce(sandCloud.size(), minOp<label>()) << "-"
+            << returnReduce(sandCloud.size(), maxOp<label>()) << nl;
+    }
+
     Info<< "\nStarting time loop\n" << endl;
 
     // Where the time goes: the cloud (injection, collisions, tracking) and
