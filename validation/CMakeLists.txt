@@ -63,40 +63,35 @@ target_link_libraries(greenSandContactTest PRIVATE ${gtestMain})
 gtest_discover_tests(greenSandContactTest TEST_PREFIX "unit."
     PROPERTIES LABELS unit)
 
-# The vent plugs' geometry (src/sandShotVents/ventPlug, pure C++)
-add_executable(ventPlugAreaTest unit/ventPlugAreaTest.C)
-set_source_files_properties(unit/ventPlugAreaTest.C PROPERTIES LANGUAGE CXX)
-target_include_directories(ventPlugAreaTest PRIVATE
-    "${CMAKE_CURRENT_SOURCE_DIR}/../src/sandShotVents/ventPlug")
-target_compile_options(ventPlugAreaTest PRIVATE -Wall -Wextra)
-target_link_libraries(ventPlugAreaTest PRIVATE ${gtestMain})
-gtest_discover_tests(ventPlugAreaTest TEST_PREFIX "unit."
-    PROPERTIES LABELS unit)
+# A unit test of pure C++ beside the kernel: NAME, its include folder and
+# its sources (.C)
+function(add_unit_test name include)
+    add_executable(${name} ${ARGN})
+    set_source_files_properties(${ARGN} PROPERTIES LANGUAGE CXX)
+    target_include_directories(${name} PRIVATE "${include}")
+    target_compile_options(${name} PRIVATE -Wall -Wextra)
+    target_link_libraries(${name} PRIVATE ${gtestMain})
+    gtest_discover_tests(${name} TEST_PREFIX "unit."
+        PROPERTIES LABELS unit)
+endfunction()
 
-# The solver's log holder (applications/solvers/sandShotFoam/bufferedLog,
-# pure C++)
-add_executable(bufferedLogTest unit/bufferedLogTest.C
+# The vent plugs' geometry (src/sandShotVents/ventPlug)
+add_unit_test(ventPlugAreaTest
+    "${CMAKE_CURRENT_SOURCE_DIR}/../src/sandShotVents/ventPlug"
+    unit/ventPlugAreaTest.C)
+
+# The solver's log holder (applications/solvers/sandShotFoam/bufferedLog)
+add_unit_test(bufferedLogTest
+    "${CMAKE_CURRENT_SOURCE_DIR}/../applications/solvers/sandShotFoam/bufferedLog"
+    unit/bufferedLogTest.C
     ../applications/solvers/sandShotFoam/bufferedLog/bufferedLog.C)
-set_source_files_properties(unit/bufferedLogTest.C
-    ../applications/solvers/sandShotFoam/bufferedLog/bufferedLog.C
-    PROPERTIES LANGUAGE CXX)
-target_include_directories(bufferedLogTest PRIVATE
-    "${CMAKE_CURRENT_SOURCE_DIR}/../applications/solvers/sandShotFoam/bufferedLog")
-target_compile_options(bufferedLogTest PRIVATE -Wall -Wextra)
-target_link_libraries(bufferedLogTest PRIVATE ${gtestMain})
-gtest_discover_tests(bufferedLogTest TEST_PREFIX "unit."
-    PROPERTIES LABELS unit)
 
 # The discrepancy workflow's numerics (src/discrepancyFit, Eigen)
 find_package(Eigen3 REQUIRED NO_MODULE)
-add_executable(discrepancyFitTest unit/discrepancyFitTest.C)
-set_source_files_properties(unit/discrepancyFitTest.C PROPERTIES LANGUAGE CXX)
-target_include_directories(discrepancyFitTest PRIVATE
-    "${CMAKE_CURRENT_SOURCE_DIR}/../src/discrepancyFit/leastSquares")
-target_compile_options(discrepancyFitTest PRIVATE -Wall -Wextra)
-target_link_libraries(discrepancyFitTest PRIVATE Eigen3::Eigen ${gtestMain})
-gtest_discover_tests(discrepancyFitTest TEST_PREFIX "unit."
-    PROPERTIES LABELS unit)
+add_unit_test(discrepancyFitTest
+    "${CMAKE_CURRENT_SOURCE_DIR}/../src/discrepancyFit/leastSquares"
+    unit/discrepancyFitTest.C)
+target_link_libraries(discrepancyFitTest PRIVATE Eigen3::Eigen)
 
 
 # Verification cases

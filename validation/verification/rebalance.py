@@ -30,7 +30,6 @@ bit; ascii's 10 digits would perturb the bed):
 """
 import os
 import re
-import subprocess
 
 import verification as V
 from settlingBed import log_series
@@ -66,18 +65,11 @@ def main():
                     for j in range(ny) for i in range(nx))))
     s = log_series(V.run(serial))
 
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT='1',
-               OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
-    for cmd in (['blockMesh'], ['./makeBedPositions.py'], ['decomposePar'],
-                ['bash', '-c', '. "$WM_PROJECT_DIR"/bin/tools/RunFunctions'
-                 ' && . "$SANDSHOT_DIR"/etc/sandShotRunFunctions'
-                 ' && runParallelBalanced %r 0' % INTERVAL]):
-        proc = subprocess.run(cmd, cwd=balanced, env=env, text=True,
-                              stdout=subprocess.PIPE,
-                              stderr=subprocess.STDOUT)
-        if proc.returncode != 0:
-            print(proc.stdout[-3000:])
-            raise SystemExit('%s failed' % ' '.join(cmd))
+    V.run_commands(balanced, (
+        ['blockMesh'], ['./makeBedPositions.py'], ['decomposePar'],
+        ['bash', '-c', '. "$WM_PROJECT_DIR"/bin/tools/RunFunctions'
+         ' && . "$SANDSHOT_DIR"/etc/sandShotRunFunctions'
+         ' && runParallelBalanced %r 0' % INTERVAL]))
     with open(os.path.join(balanced, 'log.sandShotFoam')) as f:
         log = f.read()
     b = log_series(log)

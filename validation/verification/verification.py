@@ -346,15 +346,13 @@ def write_cell_weights(case, points, box, cells):
                 % (len(count), '\n'.join('%g' % c for c in count)))
 
 
-def run_parallel(case, setup=(['blockMesh'],), np=2):
-    """Set the case up (commands), decomposePar and mpirun -np NP
-    sandShotFoam -parallel; return the solver log text."""
+def run_commands(case, commands):
+    """Run each command (a list) in the case, MPI allowed as root; stop
+    with the output's end if one fails. Returns the last one's output."""
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT='1',
                OMPI_ALLOW_RUN_AS_ROOT_CONFIRM='1')
     proc = None
-    for cmd in list(setup) + [['decomposePar'],
-                              ['mpirun', '--oversubscribe', '-np', str(np),
-                               'sandShotFoam', '-parallel']]:
+    for cmd in commands:
         proc = subprocess.run(cmd, cwd=case, env=env, text=True,
                               stdout=subprocess.PIPE,
                               stderr=subprocess.STDOUT)
@@ -362,6 +360,15 @@ def run_parallel(case, setup=(['blockMesh'],), np=2):
             print(proc.stdout[-3000:])
             raise SystemExit('%s failed' % ' '.join(cmd))
     return proc.stdout
+
+
+def run_parallel(case, setup=(['blockMesh'],), np=2):
+    """Set the case up (commands), decomposePar and mpirun -np NP
+    sandShotFoam -parallel; return the solver log text."""
+    return run_commands(case, list(setup) + [
+        ['decomposePar'],
+        ['mpirun', '--oversubscribe', '-np', str(np), 'sandShotFoam',
+         '-parallel']])
 
 
 def plot(png, title, xlabel, ylabel, curves):
