@@ -69,7 +69,11 @@ def one(run):
     crow, cnames = table(cav[0])
     mrow, mnames = table(mass[0])
     log = open(os.path.join(d, 'log.sandShotFoam')).read()
-    clock = re.findall(r'ClockTime = ([0-9.e+]+) s', log)
+    # the run's wall time: each leg of a re-balanced run (-balance)
+    # restarts the clock
+    clock = [float(c[-1]) for c in
+             (re.findall(r'ClockTime = ([0-9.e+]+) s', leg)
+              for leg in log.split('Starting time loop')[1:]) if c]
     coupled = re.search(r'^\s*coupled\s+(\w+);',
                         open(f'{d}/constant/sandCloudProperties').read(), re.M)
     setting = open(f'{d}/constant/ventSettings').read()
@@ -95,7 +99,7 @@ def one(run):
         'retained': mrow[-1][3], 'escaped': mrow[-1][4],
         'balance': balance, 'time': mrow[-1][0],
         'packed': float(packed.group(1)) if packed else float('nan'),
-        'clock': float(clock[-1]) if clock else float('nan'),
+        'clock': sum(clock) if clock else float('nan'),
         'shot': srow,
         'airIn': sum(r[1] for r in arow)*(arow[1][0] - arow[0][0])
                  if len(arow) > 1 else float('nan'),
