@@ -15,8 +15,9 @@ Description
 
     Run on the decomposed case, in parallel, at the time to balance at:
     each cell weighs its particles (the cloud written at that time) plus
-    -cellWeight (default 1: the air's cost of a cell, in particles; on the
-    default chamber a cell's air costs 0.7 of a particle's sand), and
+    -cellWeight (the air's cost of a cell, in particles; default 1: on
+    the default chamber's shot 5.5 s of air over 1226 cells against 19.6 s
+    of sand over about 4200 particles on average, 2026-12-22), and
     recursive coordinate bisection of the cell centres (the axis along
     which the weight spreads most, cut where the weight halves, and again
     in each half) gives each rank an equal weight in one compact piece.
@@ -30,7 +31,8 @@ Description
             -decomposeParDict system/decomposeParDict.balance
 
     moves everything, the cloud's collision histories included, and the
-    run goes on from that time (bin/sandShotBalancedRun does the legs).
+    run goes on from that time (runParallelBalanced in
+    etc/sandShotRunFunctions does the legs).
 
 Usage
     mpirun -np N sandShotBalance -parallel [-latestTime | -time t]
