@@ -41,10 +41,13 @@ Reported per code, size and rank count (median of the repeats):
 particle-timesteps per second (from the solver's own timer, start-up and
 the first steps excluded), wall time per step, peak memory (largest
 process), mean coordination number and kinetic energy at the end (the
-same physics check: a fast wrong answer shows), and the ratio to LIGGGHTS.
+same physics check: a fast wrong answer shows), the ratio to LIGGGHTS and
+the whole run's wall time (start-up, and with --rebalance the balances,
+included).
 
 Usage: bedBenchmark.py [--case bed|column] [--sizes 10000,40000,100000]
-                       [--ranks 1,2] [--split x|y] [--repeats 3]
+                       [--ranks 1,2] [--split x|y] [--balance]
+                       [--rebalance LEGS] [--repeats 3]
                        [--slowRepeats N] [--steps 200 (column: 4000)]
                        [--subSteps 20]
                        [--codes fast,green,stock,liggghts]
@@ -331,13 +334,13 @@ def run_foam(path, ranks, legs=1, steps=None, subSteps=None):
     whole = time.time() - start
     if legs > 1:
         out = open(os.path.join(path, 'log.sandShotFoam')).read()
-    # the solver's wall clock at each step's end (microseconds; the
-    # ExecutionTime line's CPU seconds are printed to 10 ms), leg by leg
-    # (each restarts it); the first steps of the run are not timed
     # Collision sub-steps a fluid step, as each engine reports them
     sub = re.findall(r'^\s+(\d+) move-collide subCycles$', out, re.M) or \
         re.findall(r'greenSandFast: (\d+) sub-steps', out)
     sub = int(sub[-1]) if sub else 1
+    # the solver's wall clock at each step's end (microseconds; the
+    # ExecutionTime line's CPU seconds are printed to 10 ms), leg by leg
+    # (each restarts it); the run's first steps are not timed
     steps, seconds = 0, 0.0
     for leg, text in enumerate(out.split('Starting time loop')[1:]):
         times = [float(x) for x in re.findall(r'^stepClock: wall (\S+) s',
