@@ -14,8 +14,8 @@ bit; ascii's 10 digits would perturb the bed):
 - each balance's prediction (sandShotBalance: the particles of each rank
   after it) is what the next leg starts with (the solver's "Particles a
   rank at the start"), and the ranks then differ by at most BALANCE_TOL of
-  the particles (the cut is between cells: one cell holds up to a few
-  dozen spheres here);
+  the particles (the cut is between cells: a packed 4 mm cell holds
+  about ten of the 2 mm spheres);
 - the run agrees with the serial one: the same steps, the particle count
   exactly, the mass to 1e-8; the linear kinetic energy of every step the
   same to 1e-12 relative through the second balance (20 ms; measured: the
