@@ -54,6 +54,31 @@ Usage
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
+namespace
+{
+
+// A value's smallest and largest over the ranks, written "min-max"
+template<class Type>
+struct rankRange
+{
+    Type lo, hi;
+
+    explicit rankRange(const Type& value)
+    :
+        lo(Foam::returnReduce(value, Foam::minOp<Type>())),
+        hi(Foam::returnReduce(value, Foam::maxOp<Type>()))
+    {}
+};
+
+template<class Type>
+Foam::Ostream& operator<<(Foam::Ostream& os, const rankRange<Type>& r)
+{
+    return os << r.lo << '-' << r.hi;
+}
+
+} // End anonymous namespace
+
+
 int main(int argc, char *argv[])
 {
     argList::addNote
@@ -91,8 +116,7 @@ int main(int argc, char *argv[])
         // The sand's share of each rank as the run starts (sandShotBalance
         // predicts it when it re-balances a run)
         Info<< "Particles a rank at the start: "
-            << returnReduce(sandCloud.size(), minOp<label>()) << "-"
-            << returnReduce(sandCloud.size(), maxOp<label>()) << nl;
+            << rankRange<label>(sandCloud.size()) << nl;
     }
 
     Info<< "\nStarting time loop\n" << endl;
@@ -202,13 +226,11 @@ int main(int argc, char *argv[])
         // The ranks' shares: a rank waiting for another counts the wait as
         // CPU (MPI polls), so the spread of the sand's time and of the
         // particles says how well the sand is balanced
-        Info<< "timeSplit ranks: sand "
-            << returnReduce(sandSeconds, minOp<scalar>()) << "-"
-            << returnReduce(sandSeconds, maxOp<scalar>()) << " s, air "
-            << returnReduce(airSeconds, minOp<scalar>()) << "-"
-            << returnReduce(airSeconds, maxOp<scalar>()) << " s, particles "
-            << returnReduce(sandCloud.size(), minOp<label>()) << "-"
-            << returnReduce(sandCloud.size(), maxOp<label>()) << nl << endl;
+        const rankRange<scalar> sandRange(sandSeconds);
+        const rankRange<scalar> airRange(airSeconds);
+        const rankRange<label> particleRange(sandCloud.size());
+        Info<< "timeSplit ranks: sand " << sandRange << " s, air "
+            << airRange << " s, particles " << particleRange << nl << endl;
     }
 
     Info<< "End\n" << endl;
