@@ -50,7 +50,9 @@ Usage: bedBenchmark.py [--case bed|column] [--sizes 10000,40000,100000]
                        [--rebalance LEGS] [--repeats 3]
                        [--slowRepeats N] [--steps 200 (column: 4000)]
                        [--subSteps 20]
-                       [--codes fast,green,stock,liggghts]
+                       [--codes fast,fastWhole,green,stock,liggghts]
+(fastWhole: greenSandFast rebuilding the whole neighbour list, partialRebuild
+false)
 Writes validation/build/performance/results-<case>-<date>.md and prints the
 table (copy it into validation/performance/README.md).
 """
@@ -300,15 +302,20 @@ subModels
         writeReferredParticleCloud no;
 %s
     }
-    greenSandFastCoeffs { $pairCollisionCoeffs; skin 0.25; }
+    greenSandFastCoeffs
+    {
+        $pairCollisionCoeffs; skin 0.25; partialRebuild %s;
+    }
 }
 cloudFunctions
 {
     final { type particleHistory; interval %d; maxParticles %d; }
 }
-''' % (D, 'greenSandFast' if law == 'fast' else 'pairCollision', D,
+''' % (D, 'greenSandFast' if law in ('fast', 'fastWhole') else 'pairCollision',
+       D,
        (STOCK if law == 'stock' else GREEN % dict(
            sub=subSteps, W=(0.05 if case == 'bed' else 0.0))),
+       'false' if law == 'fastWhole' else 'true',
        max(1, steps//subSteps - 1),     # the first and the last step
        len(centres) + 10))
     return len(centres)
@@ -548,6 +555,7 @@ def main():
                           % (code, count, np_, rep + 1, rate, seconds/steps,
                              rss, anon, ke, cn, whole), flush=True)
     names = {'fast': 'sandShotFoam greenSandFast',
+             'fastWhole': 'sandShotFoam greenSandFast, whole-list rebuilds',
              'green': 'sandShotFoam greenSandPair',
              'stock': 'OpenFOAM pairSpringSliderDashpot',
              'liggghts': 'LIGGGHTS 3.8'}

@@ -26,6 +26,17 @@ spheres must end as in the run without it, velocities and spins within
 Had they been lost (each contact's tangential spring starting anew at 25
 ms, tried by hand) the velocities part by 7e-2 and the spins by 0.2 of
 their largest value; kept, by 3e-12 and 7e-12 (2026-12-15).
+
+The fast engine renews only the rows of the particles that have moved a
+fifth of the skin (partialRebuild, the default in a serial run). Checks,
+on the bed run to 100 ms (from 70 ms on fewer than a quarter of the
+spheres move, and only their rows are renewed): with checkNeighbourList
+on, which stops the run should a touching pair ever be missing from the
+list (a search of all pairs at every sub-step), the run ends, having
+rebuilt part of the list at least 20 times; with partialRebuild off (the
+whole list each time) it agrees with the same run to round-off (the pair
+sums' order differs): the mass to 1e-12, the kinetic energies within 1e-9
+of their peaks (measured 2026-12-22: 9e-12 linear, 3e-11 rotational).
 """
 
 import os
@@ -48,6 +59,21 @@ def engine_case(model, name=None):
     V.require('all histories written', new != text)
     open(cloud, 'w').write(new)
     return case
+
+
+def set_fast_entry(case, entry):
+    """Add an entry to greenSandFastCoeffs (before its skin), a text edit
+    as select_collision_model's."""
+    cloud = os.path.join(case, 'constant', 'sandCloudProperties')
+    text = open(cloud).read()
+    new = re.sub(r'(\n(\s*)skin\s+0\.25;)', r'\n\g<2>%s;\g<1>' % entry, text,
+                 count=1)
+    V.require('%s set in greenSandFastCoeffs' % entry, new != text)
+    open(cloud, 'w').write(new)
+
+
+def partial_rebuilds(log):
+    return sum(int(k) for k in re.findall(r'\((\d+) of the moved rows\)', log))
 
 
 def with_late_sphere(case):
@@ -87,19 +113,46 @@ def main():
     fastCase = engine_case('greenSandFast')
     fast = log_series(V.run(fastCase))
 
+    def agree(a_series, b_series, tolerances=(0.01, 0.05)):
+        V.check('steps', len(a_series), len(b_series), 0)
+        V.check('particles at the end', a_series[-1]['n'], b_series[-1]['n'],
+                0)
+        worst_m = max(abs(a['mass'] - b['mass'])/b['mass']
+                      for a, b in zip(a_series, b_series))
+        V.check('largest relative difference of the mass', worst_m, 0,
+                abs_tol=1e-12)
+        for key, name, tol in zip(('ke', 'rke'), ('linear', 'rotational'),
+                                  tolerances):
+            peak = max(b[key] for b in b_series)
+            worst = max(abs(a[key] - b[key])
+                        for a, b in zip(a_series, b_series))/peak
+            V.check('largest difference of the %s kinetic energy / its peak'
+                    % name, worst, 0, abs_tol=tol)
+
     V.header('Settling bed, 40 ms: greenSandFast against pairCollision')
-    V.check('steps', len(fast), len(pair), 0)
-    V.check('particles at the end', fast[-1]['n'], pair[-1]['n'], 0)
-    worst_m = max(abs(a['mass'] - b['mass'])/b['mass']
-                  for a, b in zip(fast, pair))
-    V.check('largest relative difference of the mass', worst_m, 0,
-            abs_tol=1e-12)
-    for key, name, tol in (('ke', 'linear', 0.01), ('rke', 'rotational',
-                                                    0.05)):
-        peak = max(b[key] for b in pair)
-        worst = max(abs(a[key] - b[key]) for a, b in zip(fast, pair))/peak
-        V.check('largest difference of the %s kinetic energy / its peak'
-                % name, worst, 0, abs_tol=tol)
+    agree(fast, pair)
+
+    # To 100 ms: from 70 ms on the lower layers rest while the upper ones
+    # still land, and fewer than a quarter of the spheres move
+    checkedCase = engine_case('greenSandFast', 'checkedList')
+    set_fast_entry(checkedCase, 'checkNeighbourList true')
+    wholeCase = engine_case('greenSandFast', 'wholeList')
+    set_fast_entry(wholeCase, 'partialRebuild false')
+    for case in checkedCase, wholeCase:
+        V.set_entry(case, 'system/controlDict', 'endTime', 0.1)
+    checkedLog = V.run(checkedCase)
+    wholeLog = V.run(wholeCase)
+    V.header('The moved particles\' rows rebuilt (partialRebuild)')
+    V.require('every touching pair listed at every sub-step '
+              '(checkNeighbourList): the run ends',
+              'FOAM FATAL' not in checkedLog and '\nEnd' in checkedLog)
+    V.bound('partial rebuilds in the checked run', partial_rebuilds(checkedLog),
+            lower=20)
+    V.check('partial rebuilds with partialRebuild false',
+            partial_rebuilds(wholeLog), 0, abs_tol=0)
+    V.header('Settling bed, 100 ms: partial rebuilds against whole-list '
+             'ones')
+    agree(log_series(checkedLog), log_series(wholeLog), (1e-9, 1e-9))
 
     lateCase = engine_case('greenSandFast', 'lateSphere')
     with_late_sphere(lateCase)

@@ -35,6 +35,14 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
         this->coeffDict().template getOrDefault<scalar>("skin", 0.25)
        *maxInteractionDistance_
     ),
+    partialRebuild_
+    (
+        this->coeffDict().getOrDefault("partialRebuild", true)
+    ),
+    checkNeighbourList_
+    (
+        this->coeffDict().getOrDefault("checkNeighbourList", false)
+    ),
     wallBinSize_(0),
     wallBinOrigin_(Zero),
     wallBinsX_(0),
@@ -44,7 +52,9 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     nReal_(0),
     uniformPairs_(false),
     listBuilt_(false),
+    mixedBuilds_(false),
     rebuilds_(0),
+    partialRebuilds_(0),
     steps_(0)
 {
     const dictionary& coeffs = this->coeffDict();
@@ -278,7 +288,41 @@ void Foam::GreenSandFast<CloudType>::subStep
         // One list for all: the lent images change at a rebuild
         reduce(maxMoveSqr, maxOp<double>());
     }
-    if (maxMoveSqr > halfSkinSqr)
+    if (partialRebuild_ && !Pstream::parRun() && cyclicPoint_.empty())
+    {
+        // A pair not listed was last searched when the later of its two
+        // rows was built; since then that particle has moved at most the
+        // largest move D, the other D and, had its row been kept at a
+        // partial rebuild, also the fifth of the skin it may have moved
+        // by then. So: rebuilt at half the skin while all rows are of one
+        // build (2 D <= skin), at 0.4 once some are kept (2 D + skin/5 <=
+        // skin), the rows of those moved a fifth renewed; a quarter of
+        // the particles or more: the whole list, whose one search is then
+        // cheaper than the rows' copy and search
+        const double limit = mixedBuilds_ ? 0.4 : 0.5;
+        if (maxMoveSqr > sqr(limit*skin_))
+        {
+            const double moverSqr = sqr(0.2*skin_);
+            movers_.clear();
+            for (label i = 0; i < n; ++i)
+            {
+                const vec3 moved = x_[i] - xBuild_[i];
+                if (dot(moved, moved) > moverSqr)
+                {
+                    movers_.push_back(i);
+                }
+            }
+            if (4*label(movers_.size()) > n)
+            {
+                buildNeighbours(historySource::subStep);
+            }
+            else
+            {
+                rebuildMoved();
+            }
+        }
+    }
+    else if (maxMoveSqr > halfSkinSqr)
     {
         buildNeighbours(historySource::subStep);
     }
@@ -286,6 +330,10 @@ void Foam::GreenSandFast<CloudType>::subStep
     {
         moveGhosts();
         updateHalo();
+    }
+    if (checkNeighbourList_)
+    {
+        checkList();
     }
 
     contactForces(t, h, s, s == nSub);
@@ -501,6 +549,7 @@ void Foam::GreenSandFast<CloudType>::advance
     const scalar h = deltaT/nSub;
 
     const label rebuilds0 = rebuilds_;
+    const label partialRebuilds0 = partialRebuilds_;
     if (!sameParticles)
     {
         buildNeighbours
@@ -540,6 +589,8 @@ void Foam::GreenSandFast<CloudType>::advance
         << returnReduce(nReal_, sumOp<label>()) << " particles, "
         << returnReduce(label(nbr_.size()), sumOp<label>())
         << " listed pairs, " << rebuilds_ - rebuilds0 << " list rebuilds"
+        << " (" << partialRebuilds_ - partialRebuilds0 << " of the moved"
+        << " rows)"
         << (sameParticles ? " (list kept from the last step)" : "");
     if (Pstream::parRun())
     {

@@ -35,6 +35,13 @@ Description
       - the parcels are tracked once through the mesh to their new
         positions (patch interactions, vents and processor transfers as
         before).
+    In a serial run without cyclic patches only the moved particles' rows
+    are rebuilt (partialRebuild, default on): when a particle has moved
+    half the skin (0.4 once some rows were kept), those that have moved a
+    fifth of it since their rows were built have their pairs searched
+    again, the others keep theirs with their histories; more than a
+    quarter of the particles moved rebuilds the whole list. The filling
+    shot's jet then costs its own rows, not the packed bed's.
     The neighbour list, its pair histories and constants outlive the fluid
     step while the same particles come back in the same order and none has
     moved half the skin (a rebuild after an injection or an escape takes
@@ -62,6 +69,8 @@ Usage
     {
         maxInteractionDistance  4e-3;   // largest particle diameter [m]
         skin                    0.25;   // of maxInteractionDistance
+        partialRebuild          true;   // the moved particles' rows only
+        checkNeighbourList      false;  // check the list each sub-step
         greenSandPairCoeffs { ... }     // as for pairCollision
         greenSandWallCoeffs { ... }
     }
@@ -163,6 +172,14 @@ private:
         //- Neighbour-list skin [m]
         scalar skin_;
 
+        //- Whether only the rows of the particles that have moved are
+        //  rebuilt (partialRebuild, default on; serial runs without
+        //  cyclic patches, else the whole list), and whether every
+        //  touching pair is checked to be listed at each sub-step
+        //  (checkNeighbourList, default off: a test's check)
+        bool partialRebuild_;
+        bool checkNeighbourList_;
+
 
         // Wall faces, binned once
 
@@ -263,9 +280,20 @@ private:
             std::vector<label> lastOrigProc_, lastOrigId_;
 
 
+        // The particles whose rows a partial rebuild renews (those moved
+        // a fifth of the skin since their own rows were built), and
+        // whether the rows are of more than one build (some kept at a
+        // partial rebuild): the list is then rebuilt at 0.4 of the skin,
+        // not half
+
+            std::vector<label> movers_;
+            bool mixedBuilds_;
+
+
         // Statistics
 
             label rebuilds_;
+            label partialRebuilds_;
             label steps_;
 
 
@@ -319,8 +347,33 @@ private:
         //- Rebuild the neighbour list, carrying the histories over
         void buildNeighbours(const historySource source);
 
+        //- A built list (its first nPairs entries) takes the old one's
+        //  place; the rolling histories only when given
+        void installList
+        (
+            const label nPairs,
+            std::vector<label>& start,
+            std::vector<label>& nbr,
+            std::vector<contactLaw::vec3>& history,
+            std::vector<contactLaw::vec3>& rollingHistory
+        );
+
+        //- Renew the rows of the movers only (serial, no images): a
+        //  mover's pairs are searched again, the other pairs kept with
+        //  their histories (the bound that keeps it valid: subStep)
+        void rebuildMoved();
+
+        //- Whether every touching pair of real particles (a search of
+        //  all pairs on the grid) is in the list; FatalError naming the
+        //  pair if one is not (checkNeighbourList)
+        void checkList() const;
+
         //- The particles and images on a grid of cells at least reach wide
         void binParticles(const double reach, particleGrid& grid) const;
+
+        //- The particles on the grid of the list's reach (serial, no
+        //  images: rebuildMoved, checkList)
+        void binReals(particleGrid& grid) const;
 
         //- Append particle i's candidates within its reach plus the skin
         //  (j > i) to nbr from nPairs on; nbr has room for 9 rows
@@ -361,7 +414,8 @@ private:
         //  then their pairs' constants
         void updatePairConstants();
 
-        //- Each particle's candidate wall faces, out of its bin
+        //- Each particle's candidate wall faces, out of the bin of where
+        //  its row was built (xBuild)
         void listWallCandidates();
 
         //- Contact forces of one sub-step at time t, sub-step h

@@ -86,19 +86,262 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
         );
     }
 
-    nbr.resize(nPairs);
-    history.resize(nPairs);
-    rollingHistory.resize(rolling ? nPairs : 0);
-    nbrStart_.swap(start);
-    nbr_.swap(nbr);
-    history_.swap(history);
-    rollingHistory_.swap(rollingHistory);
+    installList(nPairs, start, nbr, history, rollingHistory);
     updatePairConstants();
 
     xBuild_.assign(x_.begin(), x_.begin() + nReal_);
     listWallCandidates();
 
+    mixedBuilds_ = false;
     ++rebuilds_;
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::binReals(particleGrid& grid) const
+{
+    double rMax = 0;
+    for (label i = 0; i < nReal_; ++i)
+    {
+        rMax = std::max(rMax, r_[i]);
+    }
+    binParticles(2*rMax + skin_, grid);
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::rebuildMoved()
+{
+    using contactLaw::vec3;
+
+    const label n = nReal_;
+    particleGrid grid;
+    binReals(grid);
+
+    std::vector<char> moved(n, 0);
+    for (const label m : movers_)
+    {
+        moved[m] = 1;
+    }
+
+    // A mover's pairs with the resting particles numbered before it go to
+    // those particles' rows (a half list keeps a pair in the row of its
+    // lower number): found from the mover's side, sorted by row
+    std::vector<label> addStart(n + 1, 0);
+    std::vector<std::pair<label, label>> added;
+    const label nx = grid.nx, ny = grid.ny, nz = grid.nz;
+    for (const label m : movers_)
+    {
+        const vec3 xm = x_[m];
+        const label c = grid.cellOf[m];
+        const label ci = c % nx, cj = (c/nx) % ny, ck = c/(nx*ny);
+        for (label k = max(ck - 1, 0); k <= min(ck + 1, nz - 1); ++k)
+        {
+            for (label j = max(cj - 1, 0); j <= min(cj + 1, ny - 1); ++j)
+            {
+                const label row = nx*(j + ny*k);
+                const label q0 = grid.cellStart[max(ci - 1, 0) + row];
+                const label q1 = grid.cellStart[min(ci + 1, nx - 1) + row + 1];
+                for (label q = q0; q < q1; ++q)
+                {
+                    const label other = grid.cellItems[q];
+                    if (other >= m || moved[other])
+                    {
+                        continue;
+                    }
+                    const vec3 d = xm - grid.cellX[q];
+                    const double reach = r_[m] + grid.cellR[q] + skin_;
+                    if (dot(d, d) < reach*reach)
+                    {
+                        added.emplace_back(other, m);
+                        ++addStart[other + 1];
+                    }
+                }
+            }
+        }
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        addStart[i + 1] += addStart[i];
+    }
+    std::vector<label> addedTo(added.size());
+    {
+        std::vector<label> fill(addStart.begin(), addStart.end() - 1);
+        for (const auto& pr : added)
+        {
+            addedTo[fill[pr.first]++] = pr.second;
+        }
+    }
+
+    // The new list: a resting particle's row keeps its resting partners
+    // and their histories, and takes its movers; a mover's row is searched
+    // again. A pair new to a row finds its history in the row's old entries
+    const bool rolling = contactLaw::rollingSpring(pair_.parameters());
+    const bool rollingKept =
+        rolling && rollingHistory_.size() == history_.size();
+    std::vector<label> start(n + 1, 0);
+    std::vector<label> nbr(nbr_.size() + added.size() + 9*grid.rowMax);
+    std::vector<vec3> history(nbr.size());
+    std::vector<vec3> rollingHistory(rolling ? nbr.size() : 0);
+    label nPairs = 0;
+    auto carry = [&](const label i, const label k)
+    {
+        for (label q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+        {
+            if (nbr_[q] == nbr[k])
+            {
+                history[k] = history_[q];
+                if (rollingKept)
+                {
+                    rollingHistory[k] = rollingHistory_[q];
+                }
+                return;
+            }
+        }
+    };
+    for (label i = 0; i < n; ++i)
+    {
+        const label oldRow = nbrStart_[i + 1] - nbrStart_[i];
+        const label room =
+            std::max(9*grid.rowMax, oldRow + addStart[i + 1] - addStart[i]);
+        if (nPairs + room > label(nbr.size()))
+        {
+            nbr.resize(2*nbr.size() + room);
+            history.resize(nbr.size());
+            rollingHistory.resize(rolling ? nbr.size() : 0);
+        }
+        if (moved[i])
+        {
+            const label k0 = nPairs;
+            listCandidates(i, grid, nbr, nPairs);
+            for (label k = k0; k < nPairs; ++k)
+            {
+                history[k] = vec3();
+                if (rolling) rollingHistory[k] = vec3();
+                carry(i, k);
+            }
+        }
+        else
+        {
+            for (label q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+            {
+                if (!moved[nbr_[q]])
+                {
+                    nbr[nPairs] = nbr_[q];
+                    history[nPairs] = history_[q];
+                    if (rolling)
+                    {
+                        rollingHistory[nPairs] =
+                            rollingKept ? rollingHistory_[q] : vec3();
+                    }
+                    ++nPairs;
+                }
+            }
+            for (label a = addStart[i]; a < addStart[i + 1]; ++a)
+            {
+                nbr[nPairs] = addedTo[a];
+                history[nPairs] = vec3();
+                if (rolling) rollingHistory[nPairs] = vec3();
+                carry(i, nPairs);
+                ++nPairs;
+            }
+        }
+        start[i + 1] = nPairs;
+    }
+    installList(nPairs, start, nbr, history, rollingHistory);
+
+    // The movers' wall faces from their new bins, the others' from where
+    // their rows were built: listed again only when a mover changed bin
+    bool binChanged = false;
+    for (const label m : movers_)
+    {
+        binChanged =
+            binChanged
+         || wallBin(toFoam(x_[m])) != wallBin(toFoam(xBuild_[m]));
+        xBuild_[m] = x_[m];
+    }
+    if (binChanged)
+    {
+        listWallCandidates();
+    }
+
+    mixedBuilds_ = true;
+    ++rebuilds_;
+    ++partialRebuilds_;
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::checkList() const
+{
+    using contactLaw::vec3;
+
+    const label n = nReal_;
+    particleGrid grid;
+    binReals(grid);
+
+    std::vector<label> row(x_.size(), -1);
+    for (label i = 0; i < n; ++i)
+    {
+        for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
+        {
+            row[nbr_[k]] = i;
+        }
+        const label c = grid.cellOf[i];
+        const label nx = grid.nx, ny = grid.ny, nz = grid.nz;
+        const label ci = c % nx, cj = (c/nx) % ny, ck = c/(nx*ny);
+        for (label k = max(ck - 1, 0); k <= min(ck + 1, nz - 1); ++k)
+        {
+            for (label j = max(cj - 1, 0); j <= min(cj + 1, ny - 1); ++j)
+            {
+                const label base = nx*(j + ny*k);
+                const label q0 = grid.cellStart[max(ci - 1, 0) + base];
+                const label q1 =
+                    grid.cellStart[min(ci + 1, nx - 1) + base + 1];
+                for (label q = q0; q < q1; ++q)
+                {
+                    const label other = grid.cellItems[q];
+                    if (other <= i)
+                    {
+                        continue;
+                    }
+                    const vec3 d = x_[i] - grid.cellX[q];
+                    const double touch = r_[i] + grid.cellR[q];
+                    if (dot(d, d) < touch*touch && row[other] != i)
+                    {
+                        FatalErrorInFunction
+                            << "Particles " << i << " and " << other
+                            << " touch (distance " << std::sqrt(dot(d, d))
+                            << " m, radii " << r_[i] << ", " << r_[other]
+                            << " m) but are not in the neighbour list of "
+                            << typeName << " (" << rebuilds_
+                            << " rebuilds, " << partialRebuilds_
+                            << " of them partial)" << nl << exit(FatalError);
+                    }
+                }
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::installList
+(
+    const label nPairs,
+    std::vector<label>& start,
+    std::vector<label>& nbr,
+    std::vector<contactLaw::vec3>& history,
+    std::vector<contactLaw::vec3>& rollingHistory
+)
+{
+    nbr.resize(nPairs);
+    history.resize(nPairs);
+    rollingHistory.resize(rollingHistory.empty() ? 0 : nPairs);
+    nbrStart_.swap(start);
+    nbr_.swap(nbr);
+    history_.swap(history);
+    rollingHistory_.swap(rollingHistory);
 }
 
 
@@ -381,7 +624,7 @@ void Foam::GreenSandFast<CloudType>::listWallCandidates()
     wallCandidates_.clear();
     for (label i = 0; i < nReal_; ++i)
     {
-        const label bin = wallBin(toFoam(x_[i]));
+        const label bin = wallBin(toFoam(xBuild_[i]));
         const auto iter =
             bin < 0 ? wallBinFaces_.end() : wallBinFaces_.find(bin);
         if (iter != wallBinFaces_.end())
