@@ -166,10 +166,8 @@ bool Foam::GreenSandFast<CloudType>::gather
     nReal_ = n;
     x0_.resize(n);
     held_.assign(n, 0);
-    aTotal_.resize(n); aNonCoupled_.resize(n);
-    bCoupled_.resize(n); massEff_.resize(n); dtEff_.resize(n);
-    coupled_ = cloud.solution().coupled();
-    dUTrans_.resize(coupled_ ? n : 0);
+    aCoupled_.resize(n); aNonCoupled_.resize(n); dUTrans_.resize(n);
+    bCoupled_.resize(n); massEff_.resize(n);
     wallTouched_.assign(n, 0);
 
     const auto& forces = cloud.forces();
@@ -221,14 +219,10 @@ bool Foam::GreenSandFast<CloudType>::gather
         const forceSuSp Fncp =
             forces.calcNonCoupled(p, td, deltaT, m_[i], Re, td.muc());
         massEff_[i] = forces.massEff(p, td, m_[i]);
+        aCoupled_[i] = (Fcp.Sp()*td.Uc() + Fcp.Su())/massEff_[i];
         bCoupled_[i] = Fcp.Sp()/massEff_[i];
         aNonCoupled_[i] = Fncp.Su()/massEff_[i];
-        aTotal_[i] =
-            (Fcp.Sp()*td.Uc() + Fcp.Su())/massEff_[i] + aNonCoupled_[i];
-        if (coupled_)
-        {
-            dUTrans_[i] = Zero;
-        }
+        dUTrans_[i] = Zero;
     }
 
     return sameParticles;
@@ -238,6 +232,7 @@ bool Foam::GreenSandFast<CloudType>::gather
 template<class CloudType>
 void Foam::GreenSandFast<CloudType>::subStep
 (
+    const integrationScheme& integrator,
     const scalar t,
     const scalar h,
     const label s,
@@ -256,15 +251,15 @@ void Foam::GreenSandFast<CloudType>::subStep
         {
             // At rest, but the air still drags on it and loses that
             // momentum, as on the pairCollision path
-            if (coupled_)
-            {
-                const vector dU =
-                    integrationScheme::explicitDelta
-                    (
-                        vector::zero, dtEff_[i], aTotal_[i], bCoupled_[i]
-                    );
-                dUTrans_[i] -= massEff_[i]*(dU - aNonCoupled_[i]*h);
-            }
+            const vector dU =
+                integrator.delta
+                (
+                    vector::zero,
+                    h,
+                    aCoupled_[i] + aNonCoupled_[i],
+                    bCoupled_[i]
+                );
+            dUTrans_[i] -= massEff_[i]*(dU - aNonCoupled_[i]*h);
             continue;
         }
         const double halfKick = 0.5*h/m_[i];
@@ -273,14 +268,14 @@ void Foam::GreenSandFast<CloudType>::subStep
 
         const vector U(toFoam(U_[i]));
         const vector dU =
-            integrationScheme::explicitDelta
+            integrator.delta
             (
-                U, dtEff_[i], aTotal_[i], bCoupled_[i]
+                U,
+                h,
+                aCoupled_[i] + aNonCoupled_[i],
+                bCoupled_[i]
             );
-        if (coupled_)
-        {
-            dUTrans_[i] -= massEff_[i]*(dU - aNonCoupled_[i]*h);
-        }
+        dUTrans_[i] -= massEff_[i]*(dU - aNonCoupled_[i]*h);
         U_[i] = U_[i] + toContact(dU);
 
         x_[i] = x_[i] + h*U_[i];
@@ -564,14 +559,7 @@ void Foam::GreenSandFast<CloudType>::advance
         listBuilt_ = true;
     }
 
-    // The velocity scheme's effective sub-step of each particle: the
-    // sub-step and the drag coefficient hold over the fluid step
     const integrationScheme& integrator = cloud.UIntegrator();
-    for (label i = 0; i < nReal_; ++i)
-    {
-        dtEff_[i] = integrator.dtEff(h, bCoupled_[i]);
-    }
-
     if (nSub > 1)
     {
         subCycleTime subCycle(const_cast<Time&>(time), nSub);
@@ -579,13 +567,13 @@ void Foam::GreenSandFast<CloudType>::advance
         while (!(++subCycle).end())
         {
             ++s;
-            subStep(time.value(), h, s, nSub);
+            subStep(integrator, time.value(), h, s, nSub);
         }
         subCycle.endSubCycle();
     }
     else
     {
-        subStep(time.value(), h, 1, nSub);
+        subStep(integrator, time.value(), h, 1, nSub);
     }
 
     // The pair histories go to the records for the fields written this

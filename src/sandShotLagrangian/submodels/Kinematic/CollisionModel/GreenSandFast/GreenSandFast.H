@@ -244,15 +244,9 @@ private:
             // particles touch them as they would a wall
             std::vector<char> held_;
 
-            // Air's force, frozen over the fluid step: the whole explicit
-            // part and the non-coupled one (accelerations), the implicit
-            // drag coefficient and its effective sub-step (the cloud's
-            // integration scheme's, once a fluid step: the sub-step and
-            // the coefficient hold over it), the momentum given to the
-            // air (summed only when the cloud is coupled)
-            std::vector<vector> aTotal_, aNonCoupled_, dUTrans_;
-            std::vector<double> bCoupled_, massEff_, dtEff_;
-            bool coupled_;
+            // Air's force, frozen over the fluid step
+            std::vector<vector> aCoupled_, aNonCoupled_, dUTrans_;
+            std::vector<double> bCoupled_, massEff_;
 
             // Verlet half list (j > i) with each pair's tangential history
             // and its rolling spring's torque (empty without the spring)
@@ -478,6 +472,7 @@ private:
         //  half the skin), contact forces, half kick
         void subStep
         (
+            const integrationScheme& integrator,
             const scalar t,
             const scalar h,
             const label s,
