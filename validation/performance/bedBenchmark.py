@@ -50,9 +50,9 @@ Usage: bedBenchmark.py [--case bed|column] [--sizes 10000,40000,100000]
                        [--rebalance LEGS] [--repeats 3]
                        [--slowRepeats N] [--steps 200 (column: 4000)]
                        [--subSteps 20]
-                       [--codes fast,fastWhole,green,stock,liggghts]
-(fastWhole: greenSandFast rebuilding the whole neighbour list, partialRebuild
-false)
+                       [--codes fast,fastPartial,green,stock,liggghts]
+(fastPartial: greenSandFast rebuilding only the moved particles' rows,
+partialRebuild true)
 Writes validation/build/performance/results-<case>-<date>.md and prints the
 table (copy it into validation/performance/README.md).
 """
@@ -311,11 +311,11 @@ cloudFunctions
 {
     final { type particleHistory; interval %d; maxParticles %d; }
 }
-''' % (D, 'greenSandFast' if law in ('fast', 'fastWhole') else 'pairCollision',
+''' % (D, 'greenSandFast' if law in ('fast', 'fastPartial') else 'pairCollision',
        D,
        (STOCK if law == 'stock' else GREEN % dict(
            sub=subSteps, W=(0.05 if case == 'bed' else 0.0))),
-       'false' if law == 'fastWhole' else 'true',
+       'true' if law == 'fastPartial' else 'false',
        max(1, steps//subSteps - 1),     # the first and the last step
        len(centres) + 10))
     return len(centres)
@@ -555,7 +555,7 @@ def main():
                           % (code, count, np_, rep + 1, rate, seconds/steps,
                              rss, anon, ke, cn, whole), flush=True)
     names = {'fast': 'sandShotFoam greenSandFast',
-             'fastWhole': 'sandShotFoam greenSandFast, whole-list rebuilds',
+             'fastPartial': 'sandShotFoam greenSandFast, moved rows rebuilt',
              'green': 'sandShotFoam greenSandPair',
              'stock': 'OpenFOAM pairSpringSliderDashpot',
              'liggghts': 'LIGGGHTS 3.8'}

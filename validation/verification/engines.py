@@ -28,7 +28,7 @@ ms, tried by hand) the velocities part by 7e-2 and the spins by 0.2 of
 their largest value; kept, by 3e-12 and 7e-12 (2026-12-15).
 
 The fast engine renews only the rows of the particles that have moved a
-fifth of the skin (partialRebuild, the default in a serial run). Checks,
+fifth of the skin on request (partialRebuild true, serial runs). Checks,
 on the bed run to 100 ms (from 70 ms on fewer than a quarter of the
 spheres move, and only their rows are renewed): with checkNeighbourList
 on, which stops the run should a touching pair ever be missing from the
@@ -136,6 +136,7 @@ def main():
     # still land, and fewer than a quarter of the spheres move
     checkedCase = engine_case('greenSandFast', 'checkedList')
     set_fast_entry(checkedCase, 'checkNeighbourList true')
+    set_fast_entry(checkedCase, 'partialRebuild true')
     wholeCase = engine_case('greenSandFast', 'wholeList')
     set_fast_entry(wholeCase, 'partialRebuild false')
     for case in checkedCase, wholeCase:

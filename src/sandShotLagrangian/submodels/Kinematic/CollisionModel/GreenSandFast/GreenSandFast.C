@@ -37,7 +37,7 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     ),
     partialRebuild_
     (
-        this->coeffDict().getOrDefault("partialRebuild", true)
+        this->coeffDict().getOrDefault("partialRebuild", false)
     ),
     checkNeighbourList_
     (

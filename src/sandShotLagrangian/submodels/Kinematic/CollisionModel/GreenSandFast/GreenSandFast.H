@@ -35,8 +35,8 @@ Description
       - the parcels are tracked once through the mesh to their new
         positions (patch interactions, vents and processor transfers as
         before).
-    In a serial run without cyclic patches only the moved particles' rows
-    are rebuilt (partialRebuild, default on): when a particle has moved
+    On request (partialRebuild true; serial runs without cyclic patches)
+    only the moved particles' rows are rebuilt: when a particle has moved
     half the skin (0.4 once some rows were kept), those that have moved a
     fifth of it since their rows were built have their pairs searched
     again, the others keep theirs with their histories; more than a
@@ -69,7 +69,7 @@ Usage
     {
         maxInteractionDistance  4e-3;   // largest particle diameter [m]
         skin                    0.25;   // of maxInteractionDistance
-        partialRebuild          true;   // the moved particles' rows only
+        partialRebuild          false;  // true: the moved particles' rows
         checkNeighbourList      false;  // check the list each sub-step
         greenSandPairCoeffs { ... }     // as for pairCollision
         greenSandWallCoeffs { ... }
@@ -173,7 +173,7 @@ private:
         scalar skin_;
 
         //- Whether only the rows of the particles that have moved are
-        //  rebuilt (partialRebuild, default on; serial runs without
+        //  rebuilt (partialRebuild, default off; serial runs without
         //  cyclic patches, else the whole list), and whether every
         //  touching pair is checked to be listed at each sub-step
         //  (checkNeighbourList, default off: a test's check)
