@@ -13,7 +13,7 @@ agree on the step and particle counts exactly, on the mass of every step to
 5 % (rotational) of its peak. The engines sum the contact forces in another
 order and keep the air's force over a fluid step (greenSandFast) instead of
 per sub-step, so the trajectories part by round-off once the grains touch:
-measured 2026-12-15, 0.07 % (linear) and 1.8 % (rotational).
+measured 2026-12-22, 0.2 % (linear) and 2.4 % (rotational).
 
 The fast engine keeps its neighbour list, with the pairs' tangential
 histories, from one fluid step to the next while the particles stay the
