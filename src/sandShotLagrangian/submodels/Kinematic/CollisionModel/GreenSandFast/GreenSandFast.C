@@ -588,10 +588,13 @@ void Foam::GreenSandFast<CloudType>::advance
     Info<< "    greenSandFast: " << nSub << " sub-steps, "
         << returnReduce(nReal_, sumOp<label>()) << " particles, "
         << returnReduce(label(nbr_.size()), sumOp<label>())
-        << " listed pairs, " << rebuilds_ - rebuilds0 << " list rebuilds"
-        << " (" << partialRebuilds_ - partialRebuilds0 << " of the moved"
-        << " rows)"
-        << (sameParticles ? " (list kept from the last step)" : "");
+        << " listed pairs, " << rebuilds_ - rebuilds0 << " list rebuilds";
+    if (partialRebuild_)
+    {
+        Info<< " (" << partialRebuilds_ - partialRebuilds0
+            << " of the moved rows)";
+    }
+    Info<< (sameParticles ? " (list kept from the last step)" : "");
     if (Pstream::parRun())
     {
         // The halo: images of other processors' particles held here, whose

@@ -375,6 +375,17 @@ private:
         //  images: rebuildMoved, checkList)
         void binReals(particleGrid& grid) const;
 
+        //- visit(q) for each grid entry q of the cells round particle i's
+        //  (rebuildMoved, checkList; listCandidates keeps its own
+        //  branch-free walk, the hot one)
+        template<class Visit>
+        void visitNearby
+        (
+            const label i,
+            const particleGrid& grid,
+            const Visit& visit
+        ) const;
+
         //- Append particle i's candidates within its reach plus the skin
         //  (j > i) to nbr from nPairs on; nbr has room for 9 rows
         void listCandidates

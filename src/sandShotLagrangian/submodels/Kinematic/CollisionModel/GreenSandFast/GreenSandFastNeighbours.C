@@ -110,6 +110,34 @@ void Foam::GreenSandFast<CloudType>::binReals(particleGrid& grid) const
 
 
 template<class CloudType>
+template<class Visit>
+void Foam::GreenSandFast<CloudType>::visitNearby
+(
+    const label i,
+    const particleGrid& grid,
+    const Visit& visit
+) const
+{
+    const label nx = grid.nx, ny = grid.ny, nz = grid.nz;
+    const label c = grid.cellOf[i];
+    const label ci = c % nx, cj = (c/nx) % ny, ck = c/(nx*ny);
+    const label i0 = max(ci - 1, 0), i1 = min(ci + 1, nx - 1);
+    for (label k = max(ck - 1, 0); k <= min(ck + 1, nz - 1); ++k)
+    {
+        for (label j = max(cj - 1, 0); j <= min(cj + 1, ny - 1); ++j)
+        {
+            const label row = nx*(j + ny*k);
+            const label q1 = grid.cellStart[i1 + row + 1];
+            for (label q = grid.cellStart[i0 + row]; q < q1; ++q)
+            {
+                visit(q);
+            }
+        }
+    }
+}
+
+
+template<class CloudType>
 void Foam::GreenSandFast<CloudType>::rebuildMoved()
 {
     using contactLaw::vec3;
@@ -129,36 +157,23 @@ void Foam::GreenSandFast<CloudType>::rebuildMoved()
     // lower number): found from the mover's side, sorted by row
     std::vector<label> addStart(n + 1, 0);
     std::vector<std::pair<label, label>> added;
-    const label nx = grid.nx, ny = grid.ny, nz = grid.nz;
     for (const label m : movers_)
     {
-        const vec3 xm = x_[m];
-        const label c = grid.cellOf[m];
-        const label ci = c % nx, cj = (c/nx) % ny, ck = c/(nx*ny);
-        for (label k = max(ck - 1, 0); k <= min(ck + 1, nz - 1); ++k)
+        visitNearby(m, grid, [&](const label q)
         {
-            for (label j = max(cj - 1, 0); j <= min(cj + 1, ny - 1); ++j)
+            const label other = grid.cellItems[q];
+            if (other >= m || moved[other])
             {
-                const label row = nx*(j + ny*k);
-                const label q0 = grid.cellStart[max(ci - 1, 0) + row];
-                const label q1 = grid.cellStart[min(ci + 1, nx - 1) + row + 1];
-                for (label q = q0; q < q1; ++q)
-                {
-                    const label other = grid.cellItems[q];
-                    if (other >= m || moved[other])
-                    {
-                        continue;
-                    }
-                    const vec3 d = xm - grid.cellX[q];
-                    const double reach = r_[m] + grid.cellR[q] + skin_;
-                    if (dot(d, d) < reach*reach)
-                    {
-                        added.emplace_back(other, m);
-                        ++addStart[other + 1];
-                    }
-                }
+                return;
             }
-        }
+            const vec3 d = x_[m] - grid.cellX[q];
+            const double reach = r_[m] + grid.cellR[q] + skin_;
+            if (dot(d, d) < reach*reach)
+            {
+                added.emplace_back(other, m);
+                ++addStart[other + 1];
+            }
+        });
     }
     for (label i = 0; i < n; ++i)
     {
@@ -175,7 +190,9 @@ void Foam::GreenSandFast<CloudType>::rebuildMoved()
 
     // The new list: a resting particle's row keeps its resting partners
     // and their histories, and takes its movers; a mover's row is searched
-    // again. A pair new to a row finds its history in the row's old entries
+    // again. A pair new to a row finds its history in the row's old
+    // entries; the histories are zeroed once, beside the list (each slot
+    // serves one pair)
     const bool rolling = contactLaw::rollingSpring(pair_.parameters());
     const bool rollingKept =
         rolling && rollingHistory_.size() == history_.size();
@@ -216,8 +233,6 @@ void Foam::GreenSandFast<CloudType>::rebuildMoved()
             listCandidates(i, grid, nbr, nPairs);
             for (label k = k0; k < nPairs; ++k)
             {
-                history[k] = vec3();
-                if (rolling) rollingHistory[k] = vec3();
                 carry(i, k);
             }
         }
@@ -229,10 +244,9 @@ void Foam::GreenSandFast<CloudType>::rebuildMoved()
                 {
                     nbr[nPairs] = nbr_[q];
                     history[nPairs] = history_[q];
-                    if (rolling)
+                    if (rollingKept)
                     {
-                        rollingHistory[nPairs] =
-                            rollingKept ? rollingHistory_[q] : vec3();
+                        rollingHistory[nPairs] = rollingHistory_[q];
                     }
                     ++nPairs;
                 }
@@ -240,8 +254,6 @@ void Foam::GreenSandFast<CloudType>::rebuildMoved()
             for (label a = addStart[i]; a < addStart[i + 1]; ++a)
             {
                 nbr[nPairs] = addedTo[a];
-                history[nPairs] = vec3();
-                if (rolling) rollingHistory[nPairs] = vec3();
                 carry(i, nPairs);
                 ++nPairs;
             }
@@ -287,40 +299,23 @@ void Foam::GreenSandFast<CloudType>::checkList() const
         {
             row[nbr_[k]] = i;
         }
-        const label c = grid.cellOf[i];
-        const label nx = grid.nx, ny = grid.ny, nz = grid.nz;
-        const label ci = c % nx, cj = (c/nx) % ny, ck = c/(nx*ny);
-        for (label k = max(ck - 1, 0); k <= min(ck + 1, nz - 1); ++k)
+        visitNearby(i, grid, [&](const label q)
         {
-            for (label j = max(cj - 1, 0); j <= min(cj + 1, ny - 1); ++j)
+            const label other = grid.cellItems[q];
+            const vec3 d = x_[i] - grid.cellX[q];
+            const double touch = r_[i] + grid.cellR[q];
+            if (other > i && dot(d, d) < touch*touch && row[other] != i)
             {
-                const label base = nx*(j + ny*k);
-                const label q0 = grid.cellStart[max(ci - 1, 0) + base];
-                const label q1 =
-                    grid.cellStart[min(ci + 1, nx - 1) + base + 1];
-                for (label q = q0; q < q1; ++q)
-                {
-                    const label other = grid.cellItems[q];
-                    if (other <= i)
-                    {
-                        continue;
-                    }
-                    const vec3 d = x_[i] - grid.cellX[q];
-                    const double touch = r_[i] + grid.cellR[q];
-                    if (dot(d, d) < touch*touch && row[other] != i)
-                    {
-                        FatalErrorInFunction
-                            << "Particles " << i << " and " << other
-                            << " touch (distance " << std::sqrt(dot(d, d))
-                            << " m, radii " << r_[i] << ", " << r_[other]
-                            << " m) but are not in the neighbour list of "
-                            << typeName << " (" << rebuilds_
-                            << " rebuilds, " << partialRebuilds_
-                            << " of them partial)" << nl << exit(FatalError);
-                    }
-                }
+                FatalErrorInFunction
+                    << "Particles " << i << " and " << other
+                    << " touch (distance " << std::sqrt(dot(d, d))
+                    << " m, radii " << r_[i] << ", " << r_[other]
+                    << " m) but are not in the neighbour list of "
+                    << typeName << " (" << rebuilds_ << " rebuilds, "
+                    << partialRebuilds_ << " of them partial)" << nl
+                    << exit(FatalError);
             }
-        }
+        });
     }
 }
 
