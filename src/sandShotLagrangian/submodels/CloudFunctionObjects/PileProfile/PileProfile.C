@@ -46,6 +46,10 @@ void Foam::PileProfile<CloudType>::checkCoeffs() const
     {
         bad("maxSpeed", "must be positive");
     }
+    if (dict.found("runOut") && !(runOut_ > 0 && runOut_ < 1))
+    {
+        bad("runOut", "must be a mass fraction between 0 and 1 (exclusive)");
+    }
 }
 
 
@@ -115,6 +119,47 @@ Foam::scalarList Foam::PileProfile<CloudType>::profile
         h[ring] /= nSectors_;
     }
     return h;
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::PileProfile<CloudType>::runOutRadius() const
+{
+    const vector g(this->owner().g().value());
+    const vector up(-g/mag(g));
+
+    // Mass in bins of radius/20 a ring, the last bin beyond radius
+    const label perRing = 20;
+    const scalar width = binWidth_/perRing;
+    const label nBins = label(radius_/width + 0.5);
+    scalarList mass(nBins + 1, Zero);
+    for (const typename CloudType::parcelType& p : this->owner())
+    {
+        if (maxSpeed_ > 0 && magSqr(p.U()) > sqr(maxSpeed_)) continue;
+
+        const vector dx(p.position() - axis_);
+        const scalar r = mag(dx - (dx & up)*up);
+        mass[min(label(r/width), nBins)] += p.nParticle()*p.mass();
+    }
+    Pstream::listCombineGather(mass, plusEqOp<scalar>());
+    Pstream::listCombineScatter(mass);
+
+    const scalar total = sum(mass);
+    if (total <= 0)
+    {
+        return 0;
+    }
+    const scalar target = runOut_*total;
+    scalar below = 0;
+    for (label bin = 0; bin < nBins; ++bin)
+    {
+        if (mass[bin] > 0 && below + mass[bin] >= target)
+        {
+            return (bin + (target - below)/mass[bin])*width;
+        }
+        below += mass[bin];
+    }
+    return radius_;
 }
 
 
@@ -211,6 +256,10 @@ void Foam::PileProfile<CloudType>::openFile()
     {
         os  << " slump_m spread_m";
     }
+    if (runOut_ > 0)
+    {
+        os  << " runOut" << 100*runOut_ << "_m";
+    }
     os  << nl;
 }
 
@@ -274,6 +323,7 @@ Foam::PileProfile<CloudType>::PileProfile
         this->coeffDict().template getOrDefault<scalar>("slumpFrom", -1)
     ),
     initialHeight_(this->template getModelProperty<scalar>("initialHeight", -1)),
+    runOut_(this->coeffDict().template getOrDefault<scalar>("runOut", -1)),
     filePtr_()
 {
     checkCoeffs();
@@ -295,6 +345,7 @@ Foam::PileProfile<CloudType>::PileProfile(const PileProfile<CloudType>& pp)
     stepsSinceLine_(0),
     slumpFrom_(pp.slumpFrom_),
     initialHeight_(pp.initialHeight_),
+    runOut_(pp.runOut_),
     filePtr_()
 {}
 
@@ -321,6 +372,7 @@ void Foam::PileProfile<CloudType>::postEvolve()
         scalar dMax = 0;
         const scalarList h(profile(nParticles, dMax));
         const pileShape s(shape(h, nParticles, dMax));
+        const scalar runOut = runOut_ > 0 ? runOutRadius() : 0;
 
         if (slumpStarts)
         {
@@ -338,6 +390,11 @@ void Foam::PileProfile<CloudType>::postEvolve()
             Info<< ", slump = " << initialHeight_ - s.height
                 << " m, spread = " << 2*s.baseRadius << " m";
         }
+        if (runOut_ > 0)
+        {
+            Info<< ", run-out (" << 100*runOut_ << " % of the mass) = "
+                << runOut << " m";
+        }
         Info<< endl;
 
         if (Pstream::master())
@@ -350,6 +407,10 @@ void Foam::PileProfile<CloudType>::postEvolve()
             {
                 os  << ' ' << (slumping ? initialHeight_ - s.height : 0)
                     << ' ' << 2*s.baseRadius;
+            }
+            if (runOut_ > 0)
+            {
+                os  << ' ' << runOut;
             }
             os  << nl;
             os.flush();

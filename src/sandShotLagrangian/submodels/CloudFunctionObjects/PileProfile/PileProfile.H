@@ -34,12 +34,22 @@ Description
     mould starts to lift), the height at that time is the initial height,
     and each line also gives the slump (initial height - height) and the
     spread diameter (2 base radius).
+    With runOut f, each line ends with the run-out radius: the distance
+    from the axis within which the fraction f of the sand's mass lies
+    (from a histogram of radius/20 bins, linear within a bin; beyond
+    radius: radius). The slump test's clusters that roll out of the
+    slumped heap over the plate are stopped by their rolling resistance on
+    it alone, so the 95 % run-out answers to mu_r,p-w and hardly to the
+    sand's own coefficients (run/calibration/README.md), where the spread,
+    the heap's edge, answers to all of them.
 
     Every interval steps it writes one line to
 
         postProcessing/lagrangian/<cloud>/<name>/<startTime>/pileProfile.dat
 
-    (time, particles within radius, height, base radius [m], angle [deg])
+    (time, particles within radius, height, base radius [m], angle [deg],
+    then slump and spread [m] with slumpFrom, then the run-out [m] with
+    runOut)
     and prints it as a line starting with `pileProfile:`; the last such line
     of a run is its summary. At write times it writes the profile,
     <name>/<time>/profile.dat (r of the ring centre, h [m]).
@@ -60,6 +70,7 @@ Usage
             maxSpeed    0.5;            // optional, default: all [m/s]
             interval    100;            // optional: steps between lines
             slumpFrom   0.3;            // optional: mould lifted at [s]
+            runOut      0.95;           // optional: mass fraction within
         }
     }
     \endverbatim
@@ -134,6 +145,9 @@ private:
         scalar slumpFrom_;
         scalar initialHeight_;
 
+        //- Run-out: the mass fraction whose radius is written (<0: none)
+        scalar runOut_;
+
         //- Output file (master only)
         autoPtr<OFstream> filePtr_;
 
@@ -154,6 +168,10 @@ private:
             const label nParticles,
             const scalar dMax
         ) const;
+
+        //- The radius within which the fraction runOut_ of the mass of
+        //  the counted particles lies [m], over all processors
+        scalar runOutRadius() const;
 
         //- Open the file and write its header
         void openFile();
