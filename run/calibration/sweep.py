@@ -15,6 +15,17 @@ sweeps/<case>/:
   ./sweep.py -case ringShearSchulze  the ring shear's Schulze procedure
   ./sweep.py -coefficients W,muRpp   some of them (names below)
   ./sweep.py -jobs 2                 runs at a time (default: the cores)
+  ./sweep.py -realisations 4         each value poured/filled 4 times
+                                     (Allrun -seed 0..3): means, their
+                                     standard errors, a run's scatter
+  ./sweep.py -realisations 4 -firstSeed 4   other fills (seeds 4..7)
+
+A test-size run is one realisation of a chaotic granular flow: another
+fill of the same sand (another seed) moves the pile's height by about
+0.6 mm and the slump by 1.5 mm, as much as some coefficients do over
+their ranges. The sensitivity table therefore gives each change with its
+standard error, and names the coefficient that leads each observable and
+by what factor over the next one.
 
 Coefficients (constant/greenSandCoefficients of the case) and their
 ranges, each around the representative value of the chamber's file:
@@ -24,6 +35,7 @@ ranges, each around the representative value of the chamber's file:
   muRpw  particleWall/rollingResistance      0.05 0.2  0.4
 """
 import argparse
+import math
 import os
 import shutil
 import subprocess
@@ -45,8 +57,10 @@ COEFFICIENTS = {
 
 # Each case: its observables, each read from a postProcessing file of the
 # run: ('last', column) of its last data line, ('line', k, column) of its
-# k-th data line, ('mean', column) over its data lines, or ('header', key)
-# the number after "# key" in its header
+# k-th data line, ('mean', column) over its data lines, ('window', column,
+# t0, t1) over the lines of time t0 to t1, ('drop', column, t0, t1) that
+# mean minus the last line's value, or ('header', key) the number after
+# "# key" in its header
 PILE = 'postProcessing/lagrangian/sandCloud/pile/0/pileProfile.dat'
 LOCUS = 'postProcessing/lagrangian/sandCloud/shear/0/yieldLocus.dat'
 PRESHEAR = 'postProcessing/lagrangian/sandCloud/shear/0/preShear.dat'
@@ -56,6 +70,12 @@ CASES = {
         ('height', PILE, ('last', 2), 'm'),
         ('baseRadius', PILE, ('last', 3), 'm'),
         ('angleOfRepose', PILE, ('last', 4), 'deg'),
+        # the pile while the sand still pours (0.5-0.65 s of the 0.684 s
+        # pour): a heap whose surface flows, its height set by how far the
+        # clusters roll; and how far it sinks once the pour stops (that
+        # height minus the final one), which cohesion holds up
+        ('heightPouring', PILE, ('window', 2, 0.5, 0.65), 'm'),
+        ('settlingDrop', PILE, ('drop', 2, 0.5, 0.65), 'm'),
     ],
     'ringShear': [
         ('tau250', LOCUS, ('line', 0, 4), 'Pa'),
@@ -73,8 +93,15 @@ CASES = {
         ('cohesion', LOCUS, ('header', 'cohesion_Pa'), 'Pa'),
     ],
     'slump': [
+        # the fill before the lift, and the spread early in the collapse
+        # (the discrepancy study's observables, its studyDict)
+        ('fillHeight', SLUMP, ('window', 2, 0.2, 0.25), 'm'),
+        ('spreadEarly', SLUMP, ('window', 6, 0.45, 0.5), 'm'),
         ('slump', SLUMP, ('last', 5), 'm'),
         ('spread', SLUMP, ('last', 6), 'm'),
+        # the radius of 95 % of the sand (pileProfile's runOut): the
+        # clusters rolled out over the plate, stopped by mu_r,p-w
+        ('runOut', SLUMP, ('last', 7), 'm'),
     ],
 }
 
@@ -126,6 +153,14 @@ def read_observable(path, how):
         return float(data[how[1]][how[2]])
     if how[0] == 'mean':
         return sum(float(l[how[1]]) for l in data)/len(data)
+    if how[0] in ('window', 'drop'):
+        rows = [float(l[how[1]]) for l in data
+                if how[2] - 1e-9 <= float(l[0]) <= how[3] + 1e-9]
+        if not rows:
+            raise SystemExit('sweep: no lines of %g to %g s in %s'
+                             % (how[2], how[3], path))
+        mean = sum(rows)/len(rows)
+        return mean - float(data[-1][how[1]]) if how[0] == 'drop' else mean
     for l in lines:
         if l[0] == '#' and len(l) > 2 and l[1] == how[1]:
             return float(l[2])
@@ -138,16 +173,17 @@ def observables(case, folder):
 
 
 def run_all(runs, jobs, options=()):
-    """runs: list of folders; Allrun (with options) in each, `jobs` at a
-    time."""
+    """runs: list of (folder, seed); Allrun (with options and -seed) in
+    each, `jobs` at a time."""
     waiting, running = list(runs), []
     start = time.time()
     while waiting or running:
         while waiting and len(running) < jobs:
-            folder = waiting.pop(0)
+            folder, seed = waiting.pop(0)
             log = open(os.path.join(folder, 'log.Allrun'), 'w')
             running.append((folder, subprocess.Popen(
-                ['./Allrun'] + list(options), cwd=folder, stdout=log,
+                ['./Allrun'] + list(options) + ['-seed', str(seed)],
+                cwd=folder, stdout=log,
                 stderr=subprocess.STDOUT), log))
         time.sleep(2)
         for item in list(running):
@@ -163,24 +199,28 @@ def run_all(runs, jobs, options=()):
                       flush=True)
 
 
-def plot(out, coef, rows, spec):
+def plot(out, coef, rows, spec, scale, unit):
+    """One PNG a coefficient: each observable's mean against its value,
+    with the standard error of the mean as error bars."""
     label = COEFFICIENTS[coef][2]
     data = os.path.join(out, coef + '.dat')
     names = [n for n, _, _, _ in spec]
     with open(data, 'w') as f:
-        f.write('# %s %s\n' % (coef, ' '.join(names)))
-        for value, obs in rows:
-            f.write('%g %s\n' % (value, ' '.join('%.6g' % obs[n]
-                                                 for n in names)))
+        f.write('# %s %s (mean, standard error)\n' % (coef, ' '.join(names)))
+        for value, st in rows:
+            f.write('%g %s\n' % (value, ' '.join(
+                '%.6g %.3g' % (st[n][0], 0 if st[n][1] != st[n][1]
+                               else st[n][1]) for n in names)))
     n = len(names)
     script = ['set terminal pngcairo noenhanced size %d,360' % (360*n),
               "set output '%s'" % os.path.join(out, coef + '.png'),
-              'set multiplot layout 1,%d' % n, 'set grid']
-    for k, (name, _, _, unit) in enumerate(spec):
+              'set multiplot layout 1,%d' % n, 'set grid', 'set offsets '
+              'graph 0.05, graph 0.05, graph 0.05, graph 0.05']
+    for k, name in enumerate(names):
         script += ["set xlabel '%s'" % label,
-                   "set ylabel '%s [%s]'" % (name, unit),
-                   "plot '%s' using 1:%d with linespoints pt 7 notitle"
-                   % (data, k + 2)]
+                   "set ylabel '%s [%s]'" % (name, unit[name]),
+                   "plot '%s' using 1:%d:%d with yerrorlines pt 7 notitle"
+                   % (data, 2*k + 2, 2*k + 3)]
     script.append('unset multiplot')
     subprocess.run(['gnuplot'], input='\n'.join(script), text=True,
                    check=True)
@@ -193,12 +233,19 @@ def main():
     ap.add_argument('-case', default='sandPile', choices=sorted(CASES))
     ap.add_argument('-coefficients', default=','.join(COEFFICIENTS))
     ap.add_argument('-jobs', type=int, default=os.cpu_count() or 1)
+    ap.add_argument('-realisations', type=int, default=1,
+                    help='runs a value, Allrun -seed 0..N-1 (default 1)')
+    ap.add_argument('-firstSeed', type=int, default=0,
+                    help='the first realisation\'s seed (default 0)')
     ap.add_argument('-output', default=None,
                     help='folder of the runs and results (default '
                          'sweeps/<case>)')
     args = ap.parse_args()
     if not os.environ.get('SANDSHOT_DIR'):
         raise SystemExit('sweep: source etc/bashrc of sandShotFoam first')
+    if args.realisations < 1 or args.firstSeed < 0:
+        raise SystemExit('sweep: -realisations must be at least 1 and '
+                         '-firstSeed not negative')
     coefs = args.coefficients.split(',')
     for c in coefs:
         if c not in COEFFICIENTS:
@@ -210,52 +257,122 @@ def main():
                           or os.path.join(HERE, 'sweeps', args.case))
     os.makedirs(out, exist_ok=True)
 
-    # The case as it is (one run), then each coefficient's other values
+    # The case as it is, then each coefficient's other values; each
+    # `-realisations` times, realisation k with Allrun -seed k
+    nReal = args.realisations
     base = os.path.join(out, 'base')
-    make_run(case, base, COEFFICIENTS[coefs[0]][0],
-             read_value(os.path.join(HERE, case), COEFFICIENTS[coefs[0]][0]))
-    folders, plan = [base], {}
+    runs = []      # (folder, seed)
+
+    def point(folder, entry, value):
+        folders = []
+        for k in range(args.firstSeed, args.firstSeed + nReal):
+            f = folder if k == 0 else '%s-seed%d' % (folder, k)
+            make_run(case, f, entry, value)
+            runs.append((f, k))
+            folders.append(f)
+        return folders
+
+    entry0 = COEFFICIENTS[coefs[0]][0]
+    baseFolders = point(base, entry0,
+                        read_value(os.path.join(HERE, case), entry0))
+    plan = {}
     for c in coefs:
         entry, values, _ = COEFFICIENTS[c]
-        here = read_value(base, entry)
+        here = read_value(baseFolders[0], entry)
         plan[c] = []
         for v in values:
             if abs(v - here) < 1e-12:
-                plan[c].append((v, base))
+                plan[c].append((v, baseFolders))
                 continue
-            folder = os.path.join(out, '%s-%g' % (c, v))
-            make_run(case, folder, entry, v)
-            folders.append(folder)
-            plan[c].append((v, folder))
-    print('sweep: %d runs of %s, %d at a time' % (len(folders), case,
-                                                   args.jobs), flush=True)
-    run_all(folders, args.jobs, options)
+            plan[c].append((v, point(os.path.join(out, '%s-%g' % (c, v)),
+                                     entry, v)))
+    print('sweep: %d runs of %s (%d realisations a value), %d at a time'
+          % (len(runs), case, nReal, args.jobs), flush=True)
+    run_all(runs, args.jobs, options)
 
     names = [n for n, _, _, _ in spec]
-    csv = ['coefficient,entry,value,' + ','.join(names)]
-    md = ['# Sweep of %s (test size)' % args.case, '',
+    scale = {n: (1e3 if u == 'm' else 1) for n, _, _, u in spec}
+    unit = {n: ('mm' if u == 'm' else u) for n, _, _, u in spec}
+
+    def stats(folders):
+        """Mean, standard error of the mean and variance of one run, for
+        each observable, over a point's realisations (in the table's
+        units)."""
+        obs = [observables(args.case, f) for f in folders]
+        out = {}
+        for n in names:
+            x = [o[n]*scale[n] for o in obs]
+            m = sum(x)/len(x)
+            var = (sum((xi - m)**2 for xi in x)/(len(x) - 1)
+                   if len(x) > 1 else float('nan'))
+            out[n] = (m, math.sqrt(var/len(x)), var, x)
+        return out
+
+    csv = ['coefficient,entry,value,seed,' + ','.join(names)]
+    md = ['# Sweep of %s (test size, %d realisation%s a value)'
+          % (args.case, nReal, 's' if nReal > 1 else ''), '',
           '| coefficient | value | ' + ' | '.join(
-              '%s [%s]' % (n, u) for n, _, _, u in spec) + ' |',
+              '%s [%s]' % (n, unit[n]) for n in names) + ' |',
           '|---|---|' + '---|'*len(names)]
+    changes = {}       # coefficient -> {observable: (change, its error)}
+    pooled = {n: [0.0, 0] for n in names}
+    seen = set()
+    for c in coefs:
+        rows = [(v, f, stats(f)) for v, f in plan[c]]
+        plot(out, c, [(v, st) for v, _, st in rows], spec, scale, unit)
+        for v, folders, st in rows:
+            for k, f in enumerate(folders):
+                csv.append('%s,%s,%g,%d,%s' % (
+                    c, COEFFICIENTS[c][0], v, args.firstSeed + k,
+                    ','.join('%.6g' % (st[n][3][k]/scale[n])
+                             for n in names)))
+            md.append('| %s | %g | %s |' % (
+                COEFFICIENTS[c][2], v, ' | '.join(
+                    ('%.4g +- %.2g' % st[n][:2]) if nReal > 1
+                    else '%.4g' % st[n][0] for n in names)))
+            if nReal > 1 and folders[0] not in seen:
+                seen.add(folders[0])
+                for n in names:
+                    pooled[n][0] += st[n][2]*(nReal - 1)
+                    pooled[n][1] += nReal - 1
+        lo, hi = rows[0][2], rows[-1][2]
+        changes[c] = {n: (hi[n][0] - lo[n][0],
+                          math.sqrt(hi[n][1]**2 + lo[n][1]**2))
+                      for n in names}
+
     sens = ['# What %s is sensitive to' % args.case, '',
             'Change of each observable from the lowest to the highest value '
-            'of each coefficient (the others at the case\'s values).', '',
+            'of each coefficient (the others at the case\'s values), the '
+            'mean of %d realisation%s a value%s.'
+            % (nReal, 's' if nReal > 1 else '',
+               ' +- its standard error' if nReal > 1 else ''), '',
             '| coefficient | range | ' + ' | '.join(
-                'change of %s [%s]' % (n, u)
-                for n, _, _, u in spec) + ' |',
+                'change of %s [%s]' % (n, unit[n]) for n in names) + ' |',
             '|---|---|' + '---|'*len(names)]
     for c in coefs:
-        rows = [(v, observables(args.case, f)) for v, f in plan[c]]
-        plot(out, c, rows, spec)
-        for v, obs in rows:
-            csv.append('%s,%s,%g,%s' % (c, COEFFICIENTS[c][0], v, ','.join(
-                '%.6g' % obs[n] for n in names)))
-            md.append('| %s | %g | %s |' % (COEFFICIENTS[c][2], v, ' | '.join(
-                '%.4g' % obs[n] for n in names)))
-        lo, hi = rows[0], rows[-1]
+        _, values, label = COEFFICIENTS[c]
         sens.append('| %s | %g to %g | %s |' % (
-            COEFFICIENTS[c][2], lo[0], hi[0],
-            ' | '.join('%+.4g' % (hi[1][n] - lo[1][n]) for n in names)))
+            label, values[0], values[-1], ' | '.join(
+                ('%+.3g +- %.2g' % changes[c][n]) if nReal > 1
+                else '%+.4g' % changes[c][n][0] for n in names)))
+    if nReal > 1:
+        sens.append('| a run\'s scatter (standard deviation, pooled) | | '
+                    + ' | '.join('%.2g' % math.sqrt(pooled[n][0]
+                                                    / pooled[n][1])
+                                 for n in names) + ' |')
+    # Which coefficient leads each observable, by what factor over the next
+    lead = ['', '| observable | leads | by (its change over the next '
+            'largest) | the next |', '|---|---|---|---|']
+    for n in names:
+        order = sorted(coefs, key=lambda c: -abs(changes[c][n][0]))
+        first = order[0]
+        nxt = order[1] if len(order) > 1 else None
+        ratio = (abs(changes[first][n][0])/abs(changes[nxt][n][0])
+                 if nxt and changes[nxt][n][0] else float('inf'))
+        lead.append('| %s | %s | %.2g | %s |' % (
+            n, COEFFICIENTS[first][2], ratio,
+            COEFFICIENTS[nxt][2] if nxt else '-'))
+    sens += lead
     for name, text in (('sweep.csv', csv), ('sweep.md', md),
                        ('sensitivity.md', sens)):
         with open(os.path.join(out, name), 'w') as f:

@@ -5,7 +5,8 @@ LIGGGHTS (Debian package liggghts), the angle of repose of both.
 
 The same pile: run/calibration/sandPile at its test size (1026 clusters of
 4 mm through the 18 mm funnel outlet at 1 m/s, 0.1 m above a steel plate,
-then settling), with the cohesion energy W set to 0, run by sandShotFoam
+then settling), with the cohesion energy W set to 0 and the case's rough
+plate taken out (both pour onto the flat steel floor), run by sandShotFoam
 and, with the numbers read from the same case dictionaries, by LIGGGHTS
 3.8. Both angles come from one rule (pileShape.py, the rule of the
 pileProfile function object; the script checks that pileShape.py gives the
@@ -189,6 +190,22 @@ def mean_sd(values):
     return m, sd
 
 
+def flat_plate(folder):
+    """The case's rough plate (the `plate` analyticWalls of its
+    sandCloudProperties) taken out: LIGGGHTS pours onto the flat box
+    floor, and so does this clone."""
+    path = os.path.join(folder, 'constant', 'sandCloudProperties')
+    with open(path) as f:
+        text = f.read()
+    start = text.find('\n    plate\n    {\n')
+    end = text.find('\n    }\n', start)
+    if start < 0 or end < 0:
+        raise SystemExit('sandPileCrossCode: no plate { } in the cloud '
+                         'functions of %s' % path)
+    with open(path, 'w') as f:
+        f.write(text[:start] + text[end + len('\n    }'):])
+
+
 def main():
     if not shutil.which('liggghts'):
         raise SystemExit('sandPileCrossCode: LIGGGHTS not found; it comes '
@@ -199,6 +216,7 @@ def main():
     for k in SEEDS:
         folder = '%s-seed%d' % (OURS, k)
         V.clone('sandPile', os.path.basename(folder), CASES, BUILD)
+        flat_plate(folder)
         for contact in ('particleParticle', 'particleWall'):
             V.set_entry(folder, COEFFS, contact + '/cohesionEnergy', 0)
             # The rolling torque against the tangential spin only, as cdt
