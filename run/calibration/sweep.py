@@ -2,8 +2,9 @@
 # License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
 """sweep: what each calibration test pins down.
 
-Runs a calibration case (its test size) once for each value of each swept
-coefficient, the others at the case's values, and writes, in
+Runs a calibration case (its test size) once (or -realisations times)
+for each value of each swept coefficient, the others at the case's
+values, and writes, in
 sweeps/<case>/:
 - sweep.csv and sweep.md: every run's observables;
 - <coefficient>.png: each observable against that coefficient (gnuplot);
@@ -22,7 +23,7 @@ sweeps/<case>/:
 
 A test-size run is one realisation of a chaotic granular flow: another
 fill of the same sand (another seed) moves the pile's height by about
-0.6 mm and the slump by 1.5 mm, as much as some coefficients do over
+0.6 mm and the slump by 1.2 mm, as much as some coefficients do over
 their ranges. The sensitivity table therefore gives each change with its
 standard error, and names the coefficient that leads each observable and
 by what factor over the next one.

@@ -345,6 +345,7 @@ Foam::discrepancyStudy::discrepancyStudy(const fileName& dir)
         scatter_.value = d.get<scalar>("value");
         scatter_.relativeChange = d.get<scalar>("relativeChange");
         scatter_.runs = d.get<label>("runs");
+        scatter_.atFinalModel = d.getOrDefault<bool>("atFinalModel", true);
         if (scatter_.runs < 1 || !(scatter_.relativeChange > 0))
         {
             FatalIOErrorInFunction(d)

@@ -125,6 +125,7 @@ public:
         scalar value = 0;
         scalar relativeChange = 0;
         label runs = 0;         // 0: no scatter runs
+        bool atFinalModel = true;   // the realisations again at the end
     };
 
     //- One edit of a clone: file, entry, value as text

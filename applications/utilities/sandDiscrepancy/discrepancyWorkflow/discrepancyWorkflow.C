@@ -81,35 +81,50 @@ void Foam::discrepancyWorkflow::writeReport() const
 }
 
 
+discrepancyFit::Vector Foam::discrepancyWorkflow::realisationScatter
+(
+    const discrepancyStudy::state& m,
+    const std::string& why
+)
+{
+    std::vector<discrepancyStudy::state> real;
+    for (label k = 0; k <= study_.scatter().runs; ++k)
+    {
+        real.push_back(m);
+        real.back().realisation = k;
+    }
+    const auto all = runner_.evaluate(real, why);
+    df::Matrix Y(N_, all.size());
+    for (size_t k = 0; k < all.size(); ++k)
+    {
+        for (label i = 0; i < N_; ++i)
+        {
+            Y(i, k) = all[k][measured_.observable[i]];
+        }
+    }
+    const df::Vector mean = Y.rowwise().mean();
+    return
+        ((Y.colwise() - mean).array().square().rowwise().sum()
+       /double(all.size() - 1)).sqrt();
+}
+
+
 void Foam::discrepancyWorkflow::scatter()
 {
     if (study_.scatter().runs > 0)
     {
         Info<< "sandDiscrepancy: 0. the runs' own scatter" << endl;
-        std::vector<discrepancyStudy::state> real;
-        for (label k = 0; k <= study_.scatter().runs; ++k)
-        {
-            real.push_back(study_.presentModel());
-            real.back().realisation = k;
-        }
-        const auto all = runner_.evaluate(real, "0. the runs' own scatter");
-        df::Matrix Y(N_, all.size());
-        for (size_t k = 0; k < all.size(); ++k)
-        {
-            for (label i = 0; i < N_; ++i)
-            {
-                Y(i, k) = all[k][measured_.observable[i]];
-            }
-        }
-        const df::Vector mean = Y.rowwise().mean();
-        const df::Vector sd =
-            ((Y.colwise() - mean).array().square().rowwise().sum()
-           /double(all.size() - 1)).sqrt();
+        const df::Vector sd = realisationScatter
+        (
+            study_.presentModel(), "0. the runs' own scatter"
+        );
+        presentScatter_ = sd;
+        const label nReal = study_.scatter().runs + 1;
         meas_.uncertainty =
             (measured_.uncertainty.array().square() + sd.array().square())
            .sqrt();
         md_ << "## 0. The runs' own scatter\n\n"
-            << all.size() << " realisations of the present model ("
+            << nReal << " realisations of the present model ("
             << study_.scatter().where.entry << " nudged by "
             << study_.scatter().relativeChange << " relative, "
             << "too little to matter physically; the granular flow is "
@@ -922,6 +937,78 @@ void Foam::discrepancyWorkflow::identifiability()
 }
 
 
+void Foam::discrepancyWorkflow::finalScatter()
+{
+    if (study_.scatter().runs < 1 || !study_.scatter().atFinalModel)
+    {
+        return;
+    }
+    Info<< "sandDiscrepancy: the runs' own scatter at the final model"
+        << endl;
+    finalScatter_ = realisationScatter
+    (
+        current_.model, "the runs' own scatter at the final model"
+    );
+    const df::Vector used = meas_.uncertainty;
+    const df::Vector withFinal =
+        (measured_.uncertainty.array().square()
+       + finalScatter_.array().square()).sqrt();
+
+    // The final fit's residuals and Jacobian are normalised by `used`:
+    // each row rescaled to the final model's scatter
+    const df::Vector scale = used.cwiseQuotient(withFinal);
+    const df::Vector r = current_.r.cwiseProduct(scale);
+    chi2FinalScatter_ = r.squaredNorm();
+    const label m = label(current_.parameters.size());
+    sigmaFinalScatter_.resize(m);
+    if (m > 0)
+    {
+        const df::Matrix J = scale.asDiagonal()*current_.J;
+        const df::Matrix C = df::covariance(J);
+        const double birge =
+            std::max(1.0, chi2FinalScatter_/dofOf(N_, m));
+        for (label j = 0; j < m; ++j)
+        {
+            sigmaFinalScatter_(j) = std::sqrt(std::max(C(j, j), 0.0)*birge)
+               *(current_.parameters[j].upper - current_.parameters[j].lower);
+        }
+    }
+
+    const label nReal = study_.scatter().runs + 1;
+    md_ << "## The runs' own scatter at the final model\n\n"
+        << nReal << " realisations of the final model, as in step 0. Its "
+        << "flow may scatter more or less from run to run than the present "
+        << "model's, whose scatter the fit above used (three realisations "
+        << "estimate a standard deviation only roughly).\n\n"
+        << "| observable | measurement uncertainty | present model's scatter "
+        << "| final model's scatter |\n|---|---|---|---|\n";
+    for (label i = 0; i < N_; ++i)
+    {
+        const auto& o = study_.observables()[meas_.observable[i]];
+        md_ << "| " << o.experiment << '/' << o.name << " | "
+            << num(measured_.uncertainty(i), 3) << " | "
+            << (presentScatter_.size() ? num(presentScatter_(i), 3) : "-")
+            << " | " << num(finalScatter_(i), 3) << " |\n";
+    }
+    md_ << "\nWith the final model's scatter: chi-square "
+        << num(current_.chi2()) << " -> " << num(chi2FinalScatter_) << "."
+        << (m > 0 ? " The fitted parameters' uncertainties (the final "
+            "fit's Jacobian, its rows rescaled):\n\n"
+            "| parameter | fitted | uncertainty (present model's scatter) | "
+            "uncertainty (final model's scatter) |\n|---|---|---|---|\n"
+            : "\n");
+    for (label j = 0; j < m; ++j)
+    {
+        const auto& pp = current_.parameters[j];
+        md_ << "| " << pp.label_ << " | " << num(pp.get(current_.model))
+            << " | " << num(current_.sigma(j), 2) << " | "
+            << num(sigmaFinalScatter_(j), 2) << " |\n";
+    }
+    md_ << "\n";
+    writeReport();
+}
+
+
 void Foam::discrepancyWorkflow::writeResult() const
 {
     {
@@ -944,6 +1031,10 @@ void Foam::discrepancyWorkflow::writeResult() const
         os.writeEntry("present", chi2Present_);
         os.writeEntry("recalibrated", chi2Recalibrated_);
         os.writeEntry("final", current_.chi2());
+        if (finalScatter_.size())
+        {
+            os.writeEntry("finalWithFinalScatter", chi2FinalScatter_);
+        }
         os.writeEntry("reduction", 1 - current_.chi2()/chi2Present_);
         os.endBlock();
         os.beginBlock("effects");
@@ -965,6 +1056,13 @@ void Foam::discrepancyWorkflow::writeResult() const
             os.beginBlock(word(key));
             os.writeEntry("value", pp.get(current_.model));
             os.writeEntry("uncertainty", current_.sigma(j));
+            if (finalScatter_.size())
+            {
+                os.writeEntry
+                (
+                    "uncertaintyFinalScatter", sigmaFinalScatter_(j)
+                );
+            }
             os.writeEntry("lower", pp.lower);
             os.writeEntry("upper", pp.upper);
             os.endBlock();
@@ -1079,6 +1177,7 @@ void Foam::discrepancyWorkflow::run()
     {}
     summary();
     identifiability();
+    finalScatter();
     writeResult();
     writeCases();
 

@@ -26,6 +26,12 @@ Description
        run here near the final model for their sensitivities; the result
        dictionary (writeResult) and the final model's case dictionaries
        (writeCases).
+    then finalScatter (scatter atFinalModel, default): the realisations run
+       again at the final model, whose flow (with cohesion or rolling
+       resistance) may scatter more than the present model's; the final
+       chi-square and the fitted parameters' uncertainties with that
+       scatter in place of the present model's (from the final fit's
+       Jacobian, the rows rescaled), beside those the fit used.
 
 SourceFiles
     discrepancyWorkflow.C
@@ -59,6 +65,13 @@ class discrepancyWorkflow
         //- As read, and with the runs' own scatter added (step 0)
         const measurements measured_;
         measurements meas_;
+
+        //- The runs' own scatter at the present model (step 0) and at the
+        //  final one (step 6; empty when not run), and with the latter:
+        //  the final chi-square and the parameters' uncertainties
+        discrepancyFit::Vector presentScatter_, finalScatter_;
+        double chi2FinalScatter_ = 0;
+        discrepancyFit::Vector sigmaFinalScatter_;
 
         const fileName outDir_;
         const fileName store_;
@@ -149,6 +162,17 @@ class discrepancyWorkflow
 
         //- 1. The present model
         void presentModel();
+
+        //- The runs' own scatter again, at the final model
+        void finalScatter();
+
+        //- The standard deviation of each measured observable over
+        //  realisations 0..runs of a state (the scatter runs)
+        discrepancyFit::Vector realisationScatter
+        (
+            const discrepancyStudy::state& m,
+            const std::string& why
+        );
 
         //- 2. Re-calibration of the present coefficients
         void recalibrate();
