@@ -128,7 +128,7 @@ Foam::scalar Foam::PileProfile<CloudType>::runOutRadius() const
     const vector g(this->owner().g().value());
     const vector up(-g/mag(g));
 
-    // Mass in bins of radius/20 a ring, the last bin beyond radius
+    // Mass in bins of binWidth/20, the last bin beyond radius
     const label perRing = 20;
     const scalar width = binWidth_/perRing;
     const label nBins = label(radius_/width + 0.5);

@@ -36,7 +36,7 @@ Description
     spread diameter (2 base radius).
     With runOut f, each line ends with the run-out radius: the distance
     from the axis within which the fraction f of the sand's mass lies
-    (from a histogram of radius/20 bins, linear within a bin; beyond
+    (from a histogram of binWidth/20 bins, linear within a bin; beyond
     radius: radius). The slump test's clusters that roll out of the
     slumped heap over the plate are stopped by their rolling resistance on
     it alone, so the 95 % run-out answers to mu_r,p-w and hardly to the
