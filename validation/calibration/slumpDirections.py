@@ -30,13 +30,12 @@ fill settles looser and higher, so its top falls further, 20.3 against
 23.4 mm for mu_s,p-p 0.1 against 0.9, while it spreads less, 90.3 against
 88.5 mm; the ring shear test checks friction.)
 """
+import math
 import os
+import re
 
 import directions as D
 import verification as V
-
-import math
-import re
 
 RESULT = 'postProcessing/lagrangian/sandCloud/slump/0/pileProfile.dat'
 SLUMP_FALL = 3e-3       # [m]

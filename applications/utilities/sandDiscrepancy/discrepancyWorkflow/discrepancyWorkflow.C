@@ -960,19 +960,9 @@ void Foam::discrepancyWorkflow::finalScatter()
     const df::Vector r = current_.r.cwiseProduct(scale);
     chi2FinalScatter_ = r.squaredNorm();
     const label m = label(current_.parameters.size());
-    sigmaFinalScatter_.resize(m);
-    if (m > 0)
-    {
-        const df::Matrix J = scale.asDiagonal()*current_.J;
-        const df::Matrix C = df::covariance(J);
-        const double birge =
-            std::max(1.0, chi2FinalScatter_/dofOf(N_, m));
-        for (label j = 0; j < m; ++j)
-        {
-            sigmaFinalScatter_(j) = std::sqrt(std::max(C(j, j), 0.0)*birge)
-               *(current_.parameters[j].upper - current_.parameters[j].lower);
-        }
-    }
+    sigmaFinalScatter_ = m > 0
+      ? sigmaOf(current_.parameters, scale.asDiagonal()*current_.J, r)
+      : df::Vector();
 
     const label nReal = study_.scatter().runs + 1;
     md_ << "## The runs' own scatter at the final model\n\n"

@@ -173,18 +173,29 @@ Foam::fitResult Foam::fit
         f.log.push_back("chi2 fell by less than 2 %: converged");
     }
 
-    // (J^T J)^-1, scaled by the reduced chi-square where it exceeds 1 (the
-    // runs' own scatter is in the residuals, not in the uncertainties)
-    const df::Matrix C = df::covariance(f.J);
+    f.sigma = sigmaOf(f.parameters, f.J, f.r);
+    return f;
+}
+
+
+discrepancyFit::Vector Foam::sigmaOf
+(
+    const std::vector<fitParameter>& p,
+    const discrepancyFit::Matrix& J,
+    const discrepancyFit::Vector& r
+)
+{
+    const label m = label(p.size());
+    const df::Matrix C = df::covariance(J);
     const double birge =
-        std::max(1.0, f.chi2()/dofOf(label(f.r.size()), m));
-    f.sigma.resize(m);
+        std::max(1.0, r.squaredNorm()/dofOf(label(r.size()), m));
+    df::Vector sigma(m);
     for (label j = 0; j < m; ++j)
     {
-        f.sigma(j) = std::sqrt(std::max(C(j, j), 0.0)*birge)
-           *(f.parameters[j].upper - f.parameters[j].lower);
+        sigma(j) = std::sqrt(std::max(C(j, j), 0.0)*birge)
+           *(p[j].upper - p[j].lower);
     }
-    return f;
+    return sigma;
 }
 
 

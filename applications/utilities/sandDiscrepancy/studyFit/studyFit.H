@@ -81,6 +81,17 @@ discrepancyStudy::state withScaled
 //  least 1)
 int dofOf(const label n, const label m);
 
+//- The parameters' standard uncertainties in their own units: (J^T J)^-1
+//  of the normalised residuals r and their Jacobian J over the scaled
+//  parameters, scaled by the reduced chi-square where it exceeds 1 (the
+//  runs' own scatter is in the residuals, not in the uncertainties)
+discrepancyFit::Vector sigmaOf
+(
+    const std::vector<fitParameter>& p,
+    const discrepancyFit::Matrix& J,
+    const discrepancyFit::Vector& r
+);
+
 // The workflow's evaluation: normalised residuals of states
 class residuals
 {
