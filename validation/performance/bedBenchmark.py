@@ -347,14 +347,18 @@ def run_foam(path, ranks, legs=1, steps=None, subSteps=None):
     sub = int(sub[-1]) if sub else 1
     # the solver's wall clock at each step's end (microseconds; the
     # ExecutionTime line's CPU seconds are printed to 10 ms), leg by leg
-    # (each restarts it); the run's first steps are not timed
+    # (each restarts it); the run's first steps are not timed, nor a leg's
+    # last, which writes the particles' history for the energy and
+    # coordination check (1e5 lines of text: 0.33 s at 1e5, more than the
+    # step itself; LIGGGHTS' loop time has no such write)
     steps, seconds = 0, 0.0
     for leg, text in enumerate(out.split('Starting time loop')[1:]):
         times = [float(x) for x in re.findall(r'^stepClock: wall (\S+) s',
                                               text, re.M)]
         skip = min(2 if leg == 0 else 0, len(times) - 2)
-        steps += (len(times) - 1 - skip)*sub
-        seconds += times[-1] - times[skip]
+        last = len(times) - 2 if len(times) - 2 > skip else len(times) - 1
+        steps += (last - skip)*sub
+        seconds += times[last] - times[skip]
     ke = float(re.findall(r'Linear kinetic energy\s+= ([0-9.e+-]+)',
                           out)[-1])
     ke += float(re.findall(r'Rotational kinetic energy\s+= ([0-9.e+-]+)',
