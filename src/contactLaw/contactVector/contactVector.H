@@ -44,6 +44,7 @@ inline vec3 cross(const vec3& a, const vec3& b)
     return {a.y*b.z - a.z*b.y, a.z*b.x - a.x*b.z, a.x*b.y - a.y*b.x};
 }
 inline double mag(const vec3& a) { return std::sqrt(dot(a, a)); }
+inline bool isZero(const vec3& a) { return a.x == 0 && a.y == 0 && a.z == 0; }
 
 } // End namespace contactLaw
 

@@ -122,8 +122,14 @@ void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
             // Apart, or at one centre (no normal): no contact
             if (dSqr >= touch*touch || dSqr <= 0)
             {
-                history_[k] = vec3();
-                if (rolling)
+                // Cleared when the pair parts, not at every sub-step: most
+                // listed pairs of a flowing bed are apart and clear, and a
+                // write would dirty their lines each time
+                if (!isZero(history_[k]))
+                {
+                    history_[k] = vec3();
+                }
+                if (rolling && !isZero(rollingHistory_[k]))
                 {
                     rollingHistory_[k] = vec3();
                 }
