@@ -4,15 +4,13 @@
 
 Each test synthesises measurements with the project's own cases
 (sandDiscrepancy -synthesise: the study's model with an effect switched on
-that the study's present model lacks, or a coefficient moved; in the
-calibration studies the mean of three fills that the workflow never runs;
-plus Gaussian noise of each observable's stated uncertainty), runs the
-workflow on them
+that the study's present model lacks, or a coefficient moved, plus Gaussian
+noise of each observable's stated uncertainty), runs the workflow on them
 (sandDiscrepancy -study ... -measurements ...) and checks its result:
 
   rollingResistance  calibration study, hidden mu_r,p-p = 0.3: names
                      rollingParticleParticle, chi-square down by >= 70 %,
-                     mu_r,p-p recovered within three times its fitted
+                     mu_r,p-p recovered within twice its fitted
                      uncertainty or 20 %
   cohesion           calibration study, hidden W = 0.5 J/m^2: the same for
                      cohesion
@@ -36,8 +34,8 @@ workflow on them
                      sand against time and the pockets' sand at the end,
                      vent settings 1 and 3, with the inserts (10 % open
                      area) hidden: names ventResistance, chi-square down by
-                     >= 70 %, the open area within three times its
-                     uncertainty or 20 %; the report plots the series
+                     >= 70 %, the open area within twice its uncertainty or
+                     20 %; the report plots the series
   ventClogging       chamberClogging study (the same with the inserts),
                      clogging hidden (coverageFactor 1): names ventClogging
                      and recovers the coverage factor in the same way
@@ -216,34 +214,26 @@ def hidden_effect_test(name):
         key, truth = hidden
         v = value(result, 'parameters/%s/value' % key)
         s = value(result, 'parameters/%s/uncertainty' % key)
-        others = [value(result, 'parameters/%s/%s' % (key, k))
-                  for k in ('uncertaintyFinalScatter',
-                            'uncertaintyFreshJacobian')]
+        sFinal = value(result, 'parameters/%s/uncertaintyFinalScatter' % key)
         if v is None:
             failures.append('no fitted %s in the result' % key)
         else:
             v, s = float(v), float(s)
-            # The largest of the fit's uncertainty (the present model's
-            # scatter, the fit's last, Broyden-updated Jacobian), the same
-            # with the final model's scatter (the rolling and the cohesive
-            # sand scatter more than the present model: the pile's height
-            # by 0.35-0.39 mm against 0.06) and that from a fresh Jacobian
-            # at the final model (the Broyden one can be too steep along a
-            # direction the data hardly see)
-            s = max([s] + [float(o) for o in others if o is not None])
-            # Three standard uncertainties (99.7 % for a Gaussian
-            # estimate) or 20 %: over five realisations of the twins (four
-            # builds, data of the model's fill or of other fills) the
-            # cohesion test fitted W = 0.28-0.47 for the hidden 0.5 (mean
-            # 0.36, sd 0.073), a shortfall that two of the fit's
-            # uncertainties (0.036-0.084) do not hold
-            tol = max(3*s, 0.2*truth)
+            # The larger of the fit's uncertainty (with the present model's
+            # scatter) and the same with the final model's, which may
+            # scatter more: the rolling and the cohesive sand more than the
+            # present model's (the pile's height by 1.4 mm against 0.06)
+            if sFinal is not None:
+                s = max(s, float(sFinal))
+            # Two standard uncertainties (95 % for a Gaussian estimate:
+            # within one, a sound fit fails one time in three)
+            tol = max(2*s, 0.2*truth)
             print('  %s: fitted %.4g +- %.2g, hidden %.4g (off by %.0f %%; '
                   'allowed %.3g)' % (key, v, s, truth,
                                      100*abs(v - truth)/truth, tol))
             if abs(v - truth) > tol:
                 failures.append('%s = %.4g, hidden %.4g: off by more than '
-                                'three times its uncertainty %.2g and 20 %%'
+                                'twice its uncertainty %.2g and 20 %%'
                                 % (key, v, truth, s))
     # the identifiability step wrote its block: the worst-determined
     # parameter is one of the fitted ones
