@@ -214,19 +214,12 @@ def hidden_effect_test(name):
         key, truth = hidden
         v = value(result, 'parameters/%s/value' % key)
         s = value(result, 'parameters/%s/uncertainty' % key)
-        sFinal = value(result, 'parameters/%s/uncertaintyFinalScatter' % key)
         if v is None:
             failures.append('no fitted %s in the result' % key)
         else:
             v, s = float(v), float(s)
-            # The larger of the fit's uncertainty (with the present model's
-            # scatter) and the same with the final model's, which may
-            # scatter more: the rolling and the cohesive sand more than the
-            # present model's (the pile's height by 1.4 mm against 0.06)
-            if sFinal is not None:
-                s = max(s, float(sFinal))
-            # Two standard uncertainties (95 % for a Gaussian estimate:
-            # within one, a sound fit fails one time in three)
+            # Two fitted standard uncertainties (95 % for a Gaussian
+            # estimate: within one, a sound fit fails one time in three)
             tol = max(2*s, 0.2*truth)
             print('  %s: fitted %.4g +- %.2g, hidden %.4g (off by %.0f %%; '
                   'allowed %.3g)' % (key, v, s, truth,
@@ -440,13 +433,6 @@ def bad_input_test():
                    'column 2; value series; times (0.2 0.1);'),
          csv('n.csv', good), ['studyDict', 'times of the series height',
                               'do not increase']),
-        ('fill seed file the case lacks',
-         bad_study('s8', 'file "system/fillSeed"', 'file "system/fillSed"'),
-         csv('o.csv', good), ['studyDict', 'sandPile', 'system/fillSed']),
-        ('fill seed for one experiment only',
-         bad_study('s9', '{ file "system/fillSeed"; entry "fillSeed"; }',
-                   '{ sandPile { file "system/fillSeed"; entry "fillSeed"; } }'),
-         csv('p.csv', good), ['studyDict', 'no fill seed', 'slump']),
     ]
     failures = 0
     for what, st, meas, words in cases:

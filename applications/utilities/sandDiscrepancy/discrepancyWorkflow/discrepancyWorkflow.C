@@ -124,20 +124,11 @@ void Foam::discrepancyWorkflow::scatter()
             (measured_.uncertainty.array().square() + sd.array().square())
            .sqrt();
         md_ << "## 0. The runs' own scatter\n\n"
-            << nReal << " realisations of the present model (";
-        if (study_.scatter().byFill())
-        {
-            md_ << "fills 0 to " << nReal - 1 << ": each case filled with "
-                << "another seed, another packing of the same sand";
-        }
-        else
-        {
-            md_ << study_.scatter().where.entry << " nudged by "
-                << study_.scatter().relativeChange << " relative, "
-                << "too little to matter physically; the granular flow is "
-                << "chaotic";
-        }
-        md_ << "). Their standard deviation is added to each "
+            << nReal << " realisations of the present model ("
+            << study_.scatter().where.entry << " nudged by "
+            << study_.scatter().relativeChange << " relative, "
+            << "too little to matter physically; the granular flow is "
+            << "chaotic). Their standard deviation is added to each "
             << "measurement's uncertainty in quadrature, and the residuals "
             << "below are normalised by the sum.\n\n"
             << "| observable | measurement uncertainty | runs' scatter | "
