@@ -395,10 +395,7 @@ void Foam::GreenSandFast<CloudType>::writeRecords
 {
     const label n = nReal_;
     const bool rolling = !rollingHistory_.empty();
-    auto isZero = [](const contactLaw::vec3& v)
-    {
-        return v.x == 0 && v.y == 0 && v.z == 0;
-    };
+    using contactLaw::isZero;
     for (label i = 0; pairHistories && i < n; ++i)
     {
         parcelType& pi = *parcels_[i];
