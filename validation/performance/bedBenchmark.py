@@ -348,9 +348,9 @@ def run_foam(path, ranks, legs=1, steps=None, subSteps=None):
     # the solver's wall clock at each step's end (microseconds; the
     # ExecutionTime line's CPU seconds are printed to 10 ms), leg by leg
     # (each restarts it); the run's first steps are not timed, nor a leg's
-    # last, which writes the particles' history for the energy and
-    # coordination check (1e5 lines of text: 0.33 s at 1e5, more than the
-    # step itself; LIGGGHTS' loop time has no such write)
+    # last: the run's last writes the particles' history for the energy
+    # and coordination check (1e5 lines of text: 0.3 s more than a step of
+    # 0.23 s at 1e5; LIGGGHTS' loop time has no such write)
     steps, seconds = 0, 0.0
     for leg, text in enumerate(out.split('Starting time loop')[1:]):
         times = [float(x) for x in re.findall(r'^stepClock: wall (\S+) s',
