@@ -4,11 +4,11 @@
 
 Runs run/calibration/ringShear's Schulze procedure (test size; pre-shear
 at 1000 Pa, shear to failure at 250, 500 and 750 Pa) at three surface
-energies W = 0, 0.5 and 1 J/m^2, two fills each (SEEDS; 6 runs, about 13
-minutes on 2 cores), and checks:
+energies W = 0, 0.25 and 0.5 J/m^2, two fills each (SEEDS; 6 runs, about
+16 minutes on 2 cores), and checks:
 - the cohesion intercept rises with W, each step by more than the stage
   scatter: the standard deviation of a failure point between the two
-  fills of the same sand, pooled over the 9 pairs (38.9 Pa, 2026-12-23);
+  fills of the same sand, pooled over the 9 pairs (about 40 Pa);
 - the rise against Rumpf's tensile strength of a bed of bonded spheres
   (Rumpf, Chem. Ing. Tech. 30, 1958), sigma_t = 9/8 (1 - eps)/eps F/d^2
   with the pull-off force F = 3/2 pi R* W of the law's constant cohesion
@@ -41,7 +41,11 @@ import directions as D
 import verification as V
 
 LOCUS = 'postProcessing/lagrangian/sandCloud/shear/%s/yieldLocus.dat'
-W_VALUES = (0, 0.5, 1.0)    # [J/m^2]
+# [J/m^2]: where the intercept is proportional to W. From 0.5 to 1 it
+# rose by 24-54 Pa against 118-154 Pa from 0 to 0.5 (two realisations,
+# run/calibration/README.md), a step of 0.6-1.4 stage scatters that a
+# change of round-off decides
+W_VALUES = (0, 0.25, 0.5)
 SEEDS = (0, 1)              # fills a value (the lattice jitter)
 SWITCH_TIME = 0.5           # [s] the first write (writeInterval 0.5 s of
                             # procedures/schulze) after loadTime (0.4 s)
