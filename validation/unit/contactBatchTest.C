@@ -158,6 +158,63 @@ void expectBatchMatchesScalar(const contactParameters& p, unsigned seed)
     }
 }
 
+// The block of one size and mass (uniformPair: the radius and constants
+// given once) against the same contacts each given its own copy: the same
+// arithmetic on the same numbers, so the same results to the last bit
+void expectUniformMatchesGeneral(const contactParameters& p, unsigned seed)
+{
+    constexpr int n = 64;
+    const double dt = 1e-6;
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> unitRandom(-1, 1);
+    auto randomVector = [&](double scale)
+    {
+        return vec3(scale*unitRandom(random), scale*unitRandom(random),
+            scale*unitRandom(random));
+    };
+    contactBatch<n> general, uniform;
+    const body one = makeBody(vec3(), grainR, vec3(), vec3());
+    const uniformPair u{grainR, pairConstantsOf(one, one)};
+    for (int c = 0; c < n; ++c)
+    {
+        const double delta =
+            std::pow(10.0, -8 + 6.3*(1 + unitRandom(random))/2)*grainR;
+        const vec3 r = (2*grainR - delta)*unit(randomVector(1));
+        const vec3 v = randomVector(1e-3);
+        const vec3 wi = randomVector(1), wj = randomVector(1);
+        const vec3 h = randomVector(1e-6);
+        const vec3 M = rollingSpring(p) ? randomVector(1e-9) : vec3();
+        general.set(c, r, v, wi, wj, grainR, grainR, u.k, h, M);
+        uniform.setState(c, r, v, wi, wj, h, M);
+    }
+    greenSandContactBatch(general, p, dt, n);
+    greenSandContactBatch(uniform, p, dt, n, u);
+    auto same = [](const vec3& a, const vec3& b)
+    {
+        return a.x == b.x && a.y == b.y && a.z == b.z;
+    };
+    int differ = 0;
+    for (int c = 0; c < n; ++c)
+    {
+        differ +=
+            !same(general.forceOnI(c), uniform.forceOnI(c))
+         || !same(general.torqueOnI(c), uniform.torqueOnI(c))
+         || !same(general.torqueOnJ(c), uniform.torqueOnJ(c))
+         || !same(general.history(c), uniform.history(c))
+         || !same(general.rollingHistory(c), uniform.rollingHistory(c))
+         || general.overlapRatio[c] != uniform.overlapRatio[c];
+    }
+    EXPECT_EQ(differ, 0) << differ << " of " << n << " contacts differ";
+}
+
+TEST(GreenSandContactBatch, UniformPairMatchesGeneral)
+{
+    expectUniformMatchesGeneral(makeParameters(0.3, 0.6, 0.3, 0.5), 5);
+    contactParameters p = makeParameters(0.3, 0.6, 0.3, 0.5);
+    p.rollingModel = rollingResistanceModel::elasticPlastic;
+    expectUniformMatchesGeneral(p, 6);
+}
+
 TEST(GreenSandContactBatch, MatchesScalarWithCohesionAndRolling)
 {
     expectBatchMatchesScalar(makeParameters(0.3, 0.6, 0.3, 0.5), 1);

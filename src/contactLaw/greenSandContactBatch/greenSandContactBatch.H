@@ -37,6 +37,16 @@ Description
 namespace contactLaw
 {
 
+//- The radius and pair constants shared by every contact of a block of
+//  particles of one size and mass (the cases' clusters): given once rather
+//  than copied into each contact's slot and read back
+struct uniformPair
+{
+    double radius;
+    pairConstants k;
+};
+
+
 //- A block of up to Size contacts: the pair's state in, the forces out
 template<int Size>
 struct contactBatch
@@ -77,16 +87,31 @@ struct contactBatch
         const vec3& rollingHistory
     )
     {
-        rx[c] = r.x; ry[c] = r.y; rz[c] = r.z;
-        vx[c] = v.x; vy[c] = v.y; vz[c] = v.z;
-        wix[c] = wi.x; wiy[c] = wi.y; wiz[c] = wi.z;
-        wjx[c] = wj.x; wjy[c] = wj.y; wjz[c] = wj.z;
+        setState(c, r, v, wi, wj, history, rollingHistory);
         radiusI[c] = Ri;
         radiusJ[c] = Rj;
         effectiveRadius[c] = k.effectiveRadius;
         effectiveMass[c] = k.effectiveMass;
         minRadius[c] = k.minRadius;
         inverseInertiaSum[c] = k.inverseInertiaSum;
+    }
+
+    //- Contact c without its radii and constants: those of a uniformPair
+    void setState
+    (
+        const int c,
+        const vec3& r,
+        const vec3& v,
+        const vec3& wi,
+        const vec3& wj,
+        const vec3& history,
+        const vec3& rollingHistory
+    )
+    {
+        rx[c] = r.x; ry[c] = r.y; rz[c] = r.z;
+        vx[c] = v.x; vy[c] = v.y; vz[c] = v.z;
+        wix[c] = wi.x; wiy[c] = wi.y; wiz[c] = wi.z;
+        wjx[c] = wj.x; wjy[c] = wj.y; wjz[c] = wj.z;
         hx[c] = history.x; hy[c] = history.y; hz[c] = history.z;
         mx[c] = rollingHistory.x;
         my[c] = rollingHistory.y;
@@ -111,15 +136,17 @@ struct contactBatch
 };
 
 
-//- The law for the first m contacts of the block, the rolling model a
-//  template argument so that the loop holds no test
-template<bool RollingSpring, int Size>
+//- The law for the first m contacts of the block, the rolling model and
+//  whether the pairs share one uniformPair (u) template arguments, so that
+//  the loop holds no test
+template<bool RollingSpring, bool Uniform, int Size>
 inline void greenSandContactBatchLoop
 (
     contactBatch<Size>& b,
     const contactParameters& p,
     const double dt,
-    const int m
+    const int m,
+    const uniformPair& u
 )
 {
     #pragma GCC ivdep
@@ -127,16 +154,25 @@ inline void greenSandContactBatchLoop
     {
         const vec3 rij(b.rx[c], b.ry[c], b.rz[c]);
         pairConstants k;
-        k.effectiveRadius = b.effectiveRadius[c];
-        k.effectiveMass = b.effectiveMass[c];
-        k.minRadius = b.minRadius[c];
-        k.inverseInertiaSum = b.inverseInertiaSum[c];
+        if (Uniform)
+        {
+            k = u.k;
+        }
+        else
+        {
+            k.effectiveRadius = b.effectiveRadius[c];
+            k.effectiveMass = b.effectiveMass[c];
+            k.minRadius = b.minRadius[c];
+            k.inverseInertiaSum = b.inverseInertiaSum[c];
+        }
         const contactGeometry g = touchingPairGeometry
         (
             rij, std::sqrt(dot(rij, rij)), vec3(b.vx[c], b.vy[c], b.vz[c]),
             vec3(b.wix[c], b.wiy[c], b.wiz[c]),
             vec3(b.wjx[c], b.wjy[c], b.wjz[c]),
-            b.radiusI[c], b.radiusJ[c], k
+            Uniform ? u.radius : b.radiusI[c],
+            Uniform ? u.radius : b.radiusJ[c],
+            k
         );
 
         vec3 xi(b.hx[c], b.hy[c], b.hz[c]);
@@ -168,13 +204,37 @@ inline void greenSandContactBatch
     const int m
 )
 {
+    const uniformPair none{};
     if (rollingSpring(p))
     {
-        greenSandContactBatchLoop<true>(b, p, dt, m);
+        greenSandContactBatchLoop<true, false>(b, p, dt, m, none);
     }
     else
     {
-        greenSandContactBatchLoop<false>(b, p, dt, m);
+        greenSandContactBatchLoop<false, false>(b, p, dt, m, none);
+    }
+}
+
+
+//- The law for the first m contacts of a block set by setState, every pair
+//  of radius u.radius and constants u.k
+template<int Size>
+inline void greenSandContactBatch
+(
+    contactBatch<Size>& b,
+    const contactParameters& p,
+    const double dt,
+    const int m,
+    const uniformPair& u
+)
+{
+    if (rollingSpring(p))
+    {
+        greenSandContactBatchLoop<true, true>(b, p, dt, m, u);
+    }
+    else
+    {
+        greenSandContactBatchLoop<false, true>(b, p, dt, m, u);
     }
 }
 

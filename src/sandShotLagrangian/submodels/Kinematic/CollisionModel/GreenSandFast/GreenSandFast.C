@@ -166,8 +166,9 @@ bool Foam::GreenSandFast<CloudType>::gather
     nReal_ = n;
     x0_.resize(n);
     held_.assign(n, 0);
-    aCoupled_.resize(n); aNonCoupled_.resize(n); dUTrans_.resize(n);
+    aAir_.resize(n); aNonCoupled_.resize(n); dUTrans_.resize(n);
     bCoupled_.resize(n); massEff_.resize(n);
+    coupled_ = cloud.solution().coupled();
     wallTouched_.assign(n, 0);
 
     const auto& forces = cloud.forces();
@@ -219,9 +220,10 @@ bool Foam::GreenSandFast<CloudType>::gather
         const forceSuSp Fncp =
             forces.calcNonCoupled(p, td, deltaT, m_[i], Re, td.muc());
         massEff_[i] = forces.massEff(p, td, m_[i]);
-        aCoupled_[i] = (Fcp.Sp()*td.Uc() + Fcp.Su())/massEff_[i];
         bCoupled_[i] = Fcp.Sp()/massEff_[i];
         aNonCoupled_[i] = Fncp.Su()/massEff_[i];
+        aAir_[i] =
+            (Fcp.Sp()*td.Uc() + Fcp.Su())/massEff_[i] + aNonCoupled_[i];
         dUTrans_[i] = Zero;
     }
 
@@ -251,31 +253,23 @@ void Foam::GreenSandFast<CloudType>::subStep
         {
             // At rest, but the air still drags on it and loses that
             // momentum, as on the pairCollision path
-            const vector dU =
-                integrator.delta
-                (
-                    vector::zero,
-                    h,
-                    aCoupled_[i] + aNonCoupled_[i],
-                    bCoupled_[i]
-                );
-            dUTrans_[i] -= massEff_[i]*(dU - aNonCoupled_[i]*h);
+            if (coupled_)
+            {
+                const vector dU =
+                    velocityDelta(integrator, vector::zero, h, i);
+                dUTrans_[i] -= massEff_[i]*(dU - aNonCoupled_[i]*h);
+            }
             continue;
         }
         const double halfKick = 0.5*h/m_[i];
         U_[i] = U_[i] + halfKick*F_[i];
         L_[i] = L_[i] + 0.5*h*T_[i];
 
-        const vector U(toFoam(U_[i]));
-        const vector dU =
-            integrator.delta
-            (
-                U,
-                h,
-                aCoupled_[i] + aNonCoupled_[i],
-                bCoupled_[i]
-            );
-        dUTrans_[i] -= massEff_[i]*(dU - aNonCoupled_[i]*h);
+        const vector dU = velocityDelta(integrator, toFoam(U_[i]), h, i);
+        if (coupled_)
+        {
+            dUTrans_[i] -= massEff_[i]*(dU - aNonCoupled_[i]*h);
+        }
         U_[i] = U_[i] + toContact(dU);
 
         x_[i] = x_[i] + h*U_[i];

@@ -244,9 +244,14 @@ private:
             // particles touch them as they would a wall
             std::vector<char> held_;
 
-            // Air's force, frozen over the fluid step
-            std::vector<vector> aCoupled_, aNonCoupled_, dUTrans_;
+            // Air's force, frozen over the fluid step: the explicit part
+            // of the acceleration (coupled and not) summed once a fluid
+            // step, its implicit coefficient, and the air's momentum, which
+            // is summed only when the air is coupled (as OpenFOAM's
+            // KinematicParcel::calc does)
+            std::vector<vector> aAir_, aNonCoupled_, dUTrans_;
             std::vector<double> bCoupled_, massEff_;
+            bool coupled_;
 
             // Verlet half list (j > i) with each pair's tangential history
             // and its rolling spring's torque (empty without the spring)
@@ -490,6 +495,24 @@ private:
             const label nSub
         );
 
+
+        //- Particle i's velocity change from the air and gravity over a
+        //  sub-step h (integrationScheme::delta). Without an implicit part
+        //  (no drag: a DEM-only run) every scheme's effective step is h
+        //  itself, so its virtual call is skipped, to the same bits
+        inline vector velocityDelta
+        (
+            const integrationScheme& integrator,
+            const vector& U,
+            const scalar h,
+            const label i
+        ) const
+        {
+            return
+                bCoupled_[i] == 0
+              ? aAir_[i]*h
+              : integrator.delta(U, h, aAir_[i], bCoupled_[i]);
+        }
         //- The arrays back to the parcels, the air's momentum source into
         //  the cells of the start of the step, and each parcel the
         //  velocity that lands it where the arrays have it

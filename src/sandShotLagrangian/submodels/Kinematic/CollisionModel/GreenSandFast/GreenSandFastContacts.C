@@ -58,9 +58,24 @@ void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
     contactOverlap& overlap = pair_.overlap();
     const bool rolling = contactLaw::rollingSpring(params);
 
+    // One size and mass (the cases' clusters): the radius and the pair's
+    // constants given to the block once
+    const bool uniform = uniformPairs_ && n > 0;
+    const contactLaw::uniformPair shared
+    {
+        uniform ? r_[0] : 0.0, uniformPairConstants_
+    };
+
     auto flush = [&]()
     {
-        contactLaw::greenSandContactBatch(batch, params, h, m);
+        if (uniform)
+        {
+            contactLaw::greenSandContactBatch(batch, params, h, m, shared);
+        }
+        else
+        {
+            contactLaw::greenSandContactBatch(batch, params, h, m);
+        }
         for (int c = 0; c < m; ++c)
         {
             overlap.add(batch.overlapRatio[c]);
@@ -121,14 +136,23 @@ void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
                 continue;
             }
 
-            batch.set
-            (
-                m, d, Ui - U_[j], Wi, W_[j], ri, r_[j],
-                uniformPairs_
-              ? uniformPairConstants_
-              : contactLaw::pairConstantsOf(bi, massBody(j)),
-                history_[k], rolling ? rollingHistory_[k] : vec3()
-            );
+            if (uniform)
+            {
+                batch.setState
+                (
+                    m, d, Ui - U_[j], Wi, W_[j], history_[k],
+                    rolling ? rollingHistory_[k] : vec3()
+                );
+            }
+            else
+            {
+                batch.set
+                (
+                    m, d, Ui - U_[j], Wi, W_[j], ri, r_[j],
+                    contactLaw::pairConstantsOf(bi, massBody(j)),
+                    history_[k], rolling ? rollingHistory_[k] : vec3()
+                );
+            }
             pairOf[m] = k;
             firstOf[m] = i;
             if (++m == contactBatchSize)
