@@ -79,6 +79,24 @@ static void synthesise
     fileName out = args.get<fileName>("synthesise").expand();
     if (!out.isAbsolute()) out = cwd()/out;
     discrepancyStudy::state m = study.presentModel();
+    // The data's own realisations. With fill seeds: as many fills as the
+    // workflow's scatter runs (a laboratory repeats its test on fresh
+    // sand), by default from the first fill that no run of the workflow
+    // uses (its model 0, its scatter 1 to runs); the data their mean, the
+    // uncertainty the noise and the mean's own scatter. Else the model's
+    // own realisation (0)
+    const bool byFill = study.scatter().byFill();
+    const label nFills = byFill ? study.scatter().runs + 1 : 1;
+    const label firstFill = args.getOrDefault<label>
+    (
+        "realisation", byFill ? study.scatter().runs + 1 : 0
+    );
+    if (firstFill < 0)
+    {
+        FatalErrorInFunction
+            << "-realisation " << firstFill << " is negative"
+            << exit(FatalError);
+    }
     std::istringstream on(args.getOrDefault<string>("switchOn", ""));
     for (std::string e; on >> e;)
     {
@@ -135,14 +153,36 @@ static void synthesise
         "cache", out.path()/"runs"
     );
     caseRunner runner(study, store, jobs);
-    const auto y = runner.evaluate({m}, "synthesise")[0];
+    std::vector<discrepancyStudy::state> fills(nFills, m);
+    for (label k = 0; k < nFills; ++k)
+    {
+        fills[k].realisation = firstFill + k;
+    }
+    const auto ys = runner.evaluate(fills, "synthesise");
+    const size_t nObs = study.observables().size();
+    std::vector<scalar> y(nObs, 0), sd(nObs, 0);
+    for (size_t i = 0; i < nObs; ++i)
+    {
+        for (const auto& yk : ys) y[i] += yk[i]/nFills;
+        if (nFills > 1)
+        {
+            for (const auto& yk : ys) sd[i] += sqr(yk[i] - y[i]);
+            sd[i] = std::sqrt(sd[i]/(nFills - 1));
+        }
+    }
     std::mt19937 rng(args.getOrDefault<label>("seed", 1));
     std::normal_distribution<double> normal(0, 1);
     std::ofstream os(out);
     os.precision(8);
     os << "# synthesised by sandDiscrepancy from " << study.dictFile()
-       << "\n# model: " << study.describe(m) << "; noise seed "
-       << args.getOrDefault<label>("seed", 1) << '\n'
+       << "\n# model: " << study.describe(m);
+    if (byFill)
+    {
+        os << ", fills " << firstFill << " to " << firstFill + nFills - 1
+           << " (their mean; the uncertainty the noise and the mean's "
+           << "scatter, sd/sqrt(" << nFills << "))";
+    }
+    os << "; noise seed " << args.getOrDefault<label>("seed", 1) << '\n'
        << "experiment,observable,value,uncertainty\n";
     for (size_t i = 0; i < study.observables().size(); ++i)
     {
@@ -159,9 +199,11 @@ static void synthesise
            << (o.series.empty() ? o.name : o.series) << ',';
         if (!o.series.empty()) os << o.time << ',';
         os << y[i] + o.syntheticUncertainty*normal(rng) << ','
-           << o.syntheticUncertainty << '\n';
+           << std::sqrt(sqr(o.syntheticUncertainty) + sqr(sd[i])/nFills)
+           << '\n';
     }
     Info<< "sandDiscrepancy: wrote " << out << " (" << study.describe(m)
+        << (byFill ? ", " + std::to_string(nFills) + " fills" : "")
         << ")" << endl;
 }
 
@@ -207,6 +249,13 @@ int main(int argc, char *argv[])
         "-synthesise: effects on (parameters at their probe values)"
     );
     argList::addOption("seed", "N", "-synthesise: noise seed (default 1)");
+    argList::addOption
+    (
+        "realisation", "K",
+        "-synthesise: the data's first realisation (with scatter fillSeed: "
+        "the data are the mean of fills K to K + runs; default K = runs + "
+        "1, fills the workflow never runs; else 0, the model's own)"
+    );
 
     argList args(argc, argv, false, false, false);
 

@@ -340,17 +340,57 @@ Foam::discrepancyStudy::discrepancyStudy(const fileName& dir)
     if (dict.found("scatter"))
     {
         const dictionary& d = dict.subDict("scatter");
-        scatter_.where.file = d.get<fileName>("file");
-        scatter_.where.entry = d.get<string>("entry");
-        scatter_.value = d.get<scalar>("value");
-        scatter_.relativeChange = d.get<scalar>("relativeChange");
         scatter_.runs = d.get<label>("runs");
         scatter_.atFinalModel = d.getOrDefault<bool>("atFinalModel", true);
-        if (scatter_.runs < 1 || !(scatter_.relativeChange > 0))
+        if (scatter_.runs < 1)
         {
             FatalIOErrorInFunction(d)
-                << "runs must be >= 1 and relativeChange > 0"
-                << exit(FatalIOError);
+                << "runs must be >= 1" << exit(FatalIOError);
+        }
+        if (d.found("fillSeed"))
+        {
+            // Every experiment another fill: one that kept its single fill
+            // would add no scatter of its own and look too certain. One
+            // { file; entry; } for all, or one for each experiment
+            const dictionary& seeds = d.subDict("fillSeed");
+            const bool common = seeds.found("file");
+            for (const experiment& x : experiments_)
+            {
+                if (!common && !seeds.found(x.name))
+                {
+                    FatalIOErrorInFunction(seeds)
+                        << "no fill seed for experiment " << x.name
+                        << " (give file and entry, for all experiments, or "
+                        << x.name << " { file ...; entry ...; })"
+                        << exit(FatalIOError);
+                }
+                const dictionary& e =
+                    common ? seeds : seeds.subDict(x.name);
+                caseEntry w;
+                w.file = e.get<fileName>("file");
+                w.entry = e.get<string>("entry");
+                if (!isFile(x.caseDir/w.file))
+                {
+                    FatalIOErrorInFunction(e)
+                        << "experiment " << x.name << " has no file "
+                        << w.file << " (in " << x.caseDir << ')'
+                        << exit(FatalIOError);
+                }
+                scatter_.fillSeed[x.name] = w;
+            }
+        }
+        else
+        {
+            scatter_.where.file = d.get<fileName>("file");
+            scatter_.where.entry = d.get<string>("entry");
+            scatter_.value = d.get<scalar>("value");
+            scatter_.relativeChange = d.get<scalar>("relativeChange");
+            if (!(scatter_.relativeChange > 0))
+            {
+                FatalIOErrorInFunction(d)
+                    << "relativeChange must be > 0 (or give fillSeed)"
+                    << exit(FatalIOError);
+            }
         }
     }
 
@@ -535,7 +575,11 @@ std::vector<Foam::discrepancyStudy::edit> Foam::discrepancyStudy::edits
     {
         add(coefficients_[i].where, number(m.coefficients[i]));
     }
-    if (m.realisation > 0)
+    if (m.realisation > 0 && scatter_.byFill())
+    {
+        add(scatter_.fillSeed.at(x.name), std::to_string(m.realisation));
+    }
+    else if (m.realisation > 0)
     {
         add
         (
@@ -595,7 +639,8 @@ std::string Foam::discrepancyStudy::describe(const state& m) const
     }
     if (m.realisation > 0)
     {
-        os << (os.tellp() > 0 ? ", " : "") << "realisation "
+        os << (os.tellp() > 0 ? ", " : "")
+           << (scatter_.byFill() ? "fill " : "realisation ")
            << m.realisation;
     }
     return os.str().empty() ? std::string("(no coefficients)") : os.str();

@@ -113,19 +113,26 @@ public:
     {
         std::vector<scalar> coefficients;
         std::map<word, std::vector<scalar>> effectsOn;
-        label realisation = 0;  // > 0: the scatter entry nudged (scatter)
+        label realisation = 0;  // > 0: another realisation (scatter)
     };
 
-    //- How the runs' own scatter is found: an entry nudged by a change too
-    //  small to matter physically (relativeChange) gives another
-    //  realisation of the granular flow (it is chaotic)
+    //- How the runs' own scatter is found, one of:
+    //  - fillSeed: each experiment's entry of its fill's (or pour's) seed;
+    //    realisation k fills the case with seed k, another packing of the
+    //    same sand, as a laboratory's repeated test is;
+    //  - an entry nudged by a change too small to matter physically
+    //    (relativeChange): another realisation of the chaotic granular
+    //    flow from the same fill, which scatters less than another fill
     struct scatterSpec
     {
+        std::map<word, caseEntry> fillSeed;     // by experiment
         caseEntry where;
         scalar value = 0;
         scalar relativeChange = 0;
         label runs = 0;         // 0: no scatter runs
         bool atFinalModel = true;   // the realisations again at the end
+
+        bool byFill() const { return !fillSeed.empty(); }
     };
 
     //- One edit of a clone: file, entry, value as text

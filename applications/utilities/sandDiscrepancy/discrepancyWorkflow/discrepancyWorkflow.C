@@ -124,11 +124,20 @@ void Foam::discrepancyWorkflow::scatter()
             (measured_.uncertainty.array().square() + sd.array().square())
            .sqrt();
         md_ << "## 0. The runs' own scatter\n\n"
-            << nReal << " realisations of the present model ("
-            << study_.scatter().where.entry << " nudged by "
-            << study_.scatter().relativeChange << " relative, "
-            << "too little to matter physically; the granular flow is "
-            << "chaotic). Their standard deviation is added to each "
+            << nReal << " realisations of the present model (";
+        if (study_.scatter().byFill())
+        {
+            md_ << "fills 0 to " << nReal - 1 << ": each case filled with "
+                << "another seed, another packing of the same sand";
+        }
+        else
+        {
+            md_ << study_.scatter().where.entry << " nudged by "
+                << study_.scatter().relativeChange << " relative, "
+                << "too little to matter physically; the granular flow is "
+                << "chaotic";
+        }
+        md_ << "). Their standard deviation is added to each "
             << "measurement's uncertainty in quadrature, and the residuals "
             << "below are normalised by the sum.\n\n"
             << "| observable | measurement uncertainty | runs' scatter | "
@@ -964,6 +973,39 @@ void Foam::discrepancyWorkflow::finalScatter()
       ? sigmaOf(current_.parameters, scale.asDiagonal()*current_.J, r)
       : df::Vector();
 
+    // A fresh finite-difference Jacobian at the final model, one run a
+    // parameter, its steps as the fit's first: the fit's last is
+    // Broyden-updated from a few noisy reruns and, along a direction the
+    // data hardly see (cohesion traded against friction in the slump), can
+    // be far steeper than the runs are, and its uncertainty too small
+    if (m > 0)
+    {
+        const double h = study_.finiteDifferenceStep();
+        const df::Vector x = scaledOf(current_.parameters, current_.model);
+        std::vector<discrepancyStudy::state> probes;
+        std::vector<double> steps;
+        for (label j = 0; j < m; ++j)
+        {
+            df::Vector xj = x;
+            const double step = x(j) - h >= 0 ? -h : h;
+            xj(j) += step;
+            probes.push_back
+            (
+                withScaled(current_.parameters, current_.model, xj)
+            );
+            steps.push_back(step);
+        }
+        const auto rj =
+            (*res_)(probes, "the final model: a fresh Jacobian");
+        df::Matrix J(N_, m);
+        for (label j = 0; j < m; ++j)
+        {
+            J.col(j) = (rj[j] - current_.r)/steps[j];
+        }
+        sigmaFreshJacobian_ =
+            sigmaOf(current_.parameters, scale.asDiagonal()*J, r);
+    }
+
     const label nReal = study_.scatter().runs + 1;
     md_ << "## The runs' own scatter at the final model\n\n"
         << nReal << " realisations of the final model, as in step 0. Its "
@@ -983,16 +1025,20 @@ void Foam::discrepancyWorkflow::finalScatter()
     md_ << "\nWith the final model's scatter: chi-square "
         << num(current_.chi2()) << " -> " << num(chi2FinalScatter_) << "."
         << (m > 0 ? " The fitted parameters' uncertainties (the final "
-            "fit's Jacobian, its rows rescaled):\n\n"
+            "fit's Jacobian, its rows rescaled; and a fresh "
+            "finite-difference Jacobian at the final model, one run a "
+            "parameter):\n\n"
             "| parameter | fitted | uncertainty (present model's scatter) | "
-            "uncertainty (final model's scatter) |\n|---|---|---|---|\n"
+            "uncertainty (final model's scatter) | uncertainty (fresh "
+            "Jacobian, final model's scatter) |\n|---|---|---|---|---|\n"
             : "\n");
     for (label j = 0; j < m; ++j)
     {
         const auto& pp = current_.parameters[j];
         md_ << "| " << pp.label_ << " | " << num(pp.get(current_.model))
             << " | " << num(current_.sigma(j), 2) << " | "
-            << num(sigmaFinalScatter_(j), 2) << " |\n";
+            << num(sigmaFinalScatter_(j), 2) << " | "
+            << num(sigmaFreshJacobian_(j), 2) << " |\n";
     }
     md_ << "\n";
     writeReport();
@@ -1051,6 +1097,10 @@ void Foam::discrepancyWorkflow::writeResult() const
                 os.writeEntry
                 (
                     "uncertaintyFinalScatter", sigmaFinalScatter_(j)
+                );
+                os.writeEntry
+                (
+                    "uncertaintyFreshJacobian", sigmaFreshJacobian_(j)
                 );
             }
             os.writeEntry("lower", pp.lower);

@@ -31,7 +31,8 @@ Description
        resistance) may scatter more than the present model's; the final
        chi-square and the fitted parameters' uncertainties with that
        scatter in place of the present model's (from the final fit's
-       Jacobian, the rows rescaled), beside those the fit used.
+       Jacobian, the rows rescaled, and from a fresh finite-difference
+       Jacobian at the final model), beside those the fit used.
 
 SourceFiles
     discrepancyWorkflow.C
@@ -72,6 +73,7 @@ class discrepancyWorkflow
         discrepancyFit::Vector presentScatter_, finalScatter_;
         double chi2FinalScatter_ = 0;
         discrepancyFit::Vector sigmaFinalScatter_;
+        discrepancyFit::Vector sigmaFreshJacobian_;
 
         const fileName outDir_;
         const fileName store_;
