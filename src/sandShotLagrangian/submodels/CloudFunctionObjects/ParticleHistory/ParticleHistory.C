@@ -78,6 +78,9 @@ void Foam::ParticleHistory<CloudType>::postEvolve()
         // Rows of (origProc origId d x y z Ux Uy Uz wx wy wz)
         List<DynamicList<scalar>> rows(Pstream::nProcs());
         DynamicList<scalar>& local = rows[Pstream::myProcNo()];
+        // At its size: grown by doubling, the rows of 1e5 particles took
+        // 25 MB at the peak, not 9.6
+        local.reserve(12*this->owner().size());
 
         for (const typename CloudType::parcelType& p : this->owner())
         {
@@ -102,8 +105,13 @@ void Foam::ParticleHistory<CloudType>::postEvolve()
             OFstream& os = filePtr_();
 
             // Sorted by (origProc, origId) so that lines are comparable
-            DynamicList<labelPair> keys;
-            DynamicList<const scalar*> starts;
+            label nRows = 0;
+            for (const DynamicList<scalar>& r : rows)
+            {
+                nRows += r.size()/12;
+            }
+            DynamicList<labelPair> keys(nRows);
+            DynamicList<const scalar*> starts(nRows);
             for (const DynamicList<scalar>& r : rows)
             {
                 for (label i = 0; i + 12 <= r.size(); i += 12)

@@ -52,6 +52,7 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     nReal_(0),
     uniformPairs_(false),
     listBuilt_(false),
+    pairRecordsHeld_(true),
     mixedBuilds_(false),
     rebuilds_(0),
     partialRebuilds_(0),
@@ -166,9 +167,13 @@ bool Foam::GreenSandFast<CloudType>::gather
     nReal_ = n;
     x0_.resize(n);
     held_.assign(n, 0);
-    aAir_.resize(n); aNonCoupled_.resize(n); dUTrans_.resize(n);
-    bCoupled_.resize(n); massEff_.resize(n);
     coupled_ = cloud.solution().coupled();
+    aAir_.resize(n); bCoupled_.resize(n);
+    // The air's momentum and what it is summed from: a coupled run's only
+    // (56 bytes a particle)
+    const label nCoupled = coupled_ ? n : 0;
+    aNonCoupled_.resize(nCoupled); dUTrans_.resize(nCoupled);
+    massEff_.resize(nCoupled);
     wallTouched_.assign(n, 0);
 
     const auto& forces = cloud.forces();
@@ -219,12 +224,16 @@ bool Foam::GreenSandFast<CloudType>::gather
             forces.calcCoupled(p, td, deltaT, m_[i], Re, td.muc());
         const forceSuSp Fncp =
             forces.calcNonCoupled(p, td, deltaT, m_[i], Re, td.muc());
-        massEff_[i] = forces.massEff(p, td, m_[i]);
-        bCoupled_[i] = Fcp.Sp()/massEff_[i];
-        aNonCoupled_[i] = Fncp.Su()/massEff_[i];
-        aAir_[i] =
-            (Fcp.Sp()*td.Uc() + Fcp.Su())/massEff_[i] + aNonCoupled_[i];
-        dUTrans_[i] = Zero;
+        const scalar massEff = forces.massEff(p, td, m_[i]);
+        const vector aNonCoupled = Fncp.Su()/massEff;
+        bCoupled_[i] = Fcp.Sp()/massEff;
+        aAir_[i] = (Fcp.Sp()*td.Uc() + Fcp.Su())/massEff + aNonCoupled;
+        if (coupled_)
+        {
+            massEff_[i] = massEff;
+            aNonCoupled_[i] = aNonCoupled;
+            dUTrans_[i] = Zero;
+        }
     }
 
     return sameParticles;
@@ -551,6 +560,10 @@ void Foam::GreenSandFast<CloudType>::advance
             listBuilt_ ? historySource::lastStep : historySource::records
         );
         listBuilt_ = true;
+    }
+    if (pairRecordsHeld_)
+    {
+        dropPairRecords();
     }
 
     const integrationScheme& integrator = cloud.UIntegrator();

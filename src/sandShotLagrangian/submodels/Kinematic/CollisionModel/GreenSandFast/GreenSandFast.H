@@ -284,6 +284,11 @@ private:
             bool listBuilt_;
             std::vector<label> lastOrigProc_, lastOrigId_;
 
+            // Whether the parcels' records hold pair entries (those read at
+            // the start, or written at the last write time): the list has
+            // them once it is built, and they are dropped then
+            bool pairRecordsHeld_;
+
 
         // The particles whose rows a partial rebuild renews (those moved
         // a fifth of the skin since their own rows were built), and
@@ -546,6 +551,16 @@ private:
         //  pairCollision step does (all at a write time, else those a wall
         //  touched in the last two of the nSub sub-steps)
         void writeRecords(const bool pairHistories, const label nSub);
+
+        //- A parcel's records at their own size: a DynamicList's first
+        //  entry reserves 16 (896 bytes for a wall's, 512 for a pair's),
+        //  and an update keeps the capacity; a copy holds only its size
+        static void compactRecords(collisionRecordList& records);
+
+        //- The pair entries out of the parcels' records once the list
+        //  holds their histories (the wall entries stay, which the wall
+        //  model reads at every sub-step)
+        void dropPairRecords();
 
 
 public:

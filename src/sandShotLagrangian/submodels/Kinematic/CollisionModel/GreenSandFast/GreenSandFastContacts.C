@@ -479,8 +479,63 @@ void Foam::GreenSandFast<CloudType>::writeRecords
         if (pairHistories || wallTouchedSince(i, nSub - 1))
         {
             parcels_[i]->collisionRecords().update();
+            compactRecords(parcels_[i]->collisionRecords());
         }
     }
+    pairRecordsHeld_ = pairRecordsHeld_ || pairHistories;
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::compactRecords
+(
+    collisionRecordList& records
+)
+{
+    // Left alone while a few records could still be added without a new
+    // allocation: a particle sliding along a wall adds one at each face
+    const auto& pairs = records.pairRecords();
+    const auto& walls = records.wallRecords();
+    if
+    (
+        pairs.capacity() > pairs.size() + 8
+     || walls.capacity() > walls.size() + 8
+    )
+    {
+        collisionRecordList copy(records);
+        records = std::move(copy);
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::dropPairRecords()
+{
+    for (label i = 0; i < nReal_; ++i)
+    {
+        collisionRecordList& records = parcels_[i]->collisionRecords();
+        if (records.pairRecords().empty())
+        {
+            compactRecords(records);
+        }
+        else if (records.wallRecords().empty())
+        {
+            records = collisionRecordList();
+        }
+        else
+        {
+            // The fields' constructor appends (16 reserved); its copy
+            // holds the walls' own number
+            const collisionRecordList walls
+            (
+                labelField(), labelField(), labelField(), vectorField(),
+                records.wallAccessed(), records.wallPRel(),
+                records.wallData()
+            );
+            records = collisionRecordList(walls);
+        }
+    }
+    pairRecordsHeld_ = false;
 }
 
 
