@@ -5,7 +5,7 @@
 Runs run/calibration/ringShear's Schulze procedure (test size; pre-shear
 at 1000 Pa, shear to failure at 250, 500 and 750 Pa) at three surface
 energies W = 0, 0.25 and 0.5 J/m^2, two fills each (SEEDS; 6 runs, about
-16 minutes on 2 cores), and checks:
+14 minutes on 2 cores), and checks:
 - the cohesion intercept rises with W, each step by more than the stage
   scatter: the standard deviation of a failure point between the two
   fills of the same sand, pooled over the 9 pairs (about 40 Pa);
@@ -16,14 +16,13 @@ energies W = 0, 0.25 and 0.5 J/m^2, two fills each (SEEDS; 6 runs, about
   intercept by the yield locus' slope, c = sigma_t tan(phi): within a
   factor RUMPF_FACTOR (Rumpf's estimate takes the coordination number as
   pi/eps, and the law's adhesive friction load adds to the strength: the
-  rise has been 0.9-2.0 times Rumpf's over three realisations, so a
-  factor 2 left no margin above).
+  rise is 0.9-2.0 times Rumpf's over three realisations of the runs).
 
 The intercept is read at the runs' common friction angle (one slope
 fitted to all 18 failure points, an intercept for each W: the mean of its
 points less the slope times their mean stress). A line through one run's
-three points alone tilts with their scatter (slopes of 23.4 to 33.3 deg
-on 2026-12-23), so that its intercept carries the scatter of an
+three points alone tilts with their scatter (slopes of 21.3 to 33.0
+deg), so that its intercept carries the scatter of an
 extrapolation; it is printed beside.
 
 The sample is filled, settled and loaded to the pre-shear stress without
