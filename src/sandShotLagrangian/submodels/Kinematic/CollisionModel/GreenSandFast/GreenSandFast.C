@@ -362,8 +362,8 @@ void Foam::GreenSandFast<CloudType>::scatter
 )
 {
     const label n = nReal_;
-    // The air's momentum into the cell of the start of the step
-    const bool coupled = cloud.solution().coupled();
+    // The air's momentum into the cell of the start of the step (summed,
+    // and its arrays sized, only when gather found the air coupled)
     for (label i = 0; i < n; ++i)
     {
         parcelType& p = *parcels_[i];
@@ -371,7 +371,7 @@ void Foam::GreenSandFast<CloudType>::scatter
         p.f() = toFoam(F_[i]);
         p.torque() = toFoam(T_[i]);
 
-        if (coupled)
+        if (coupled_)
         {
             cloud.UTrans()[p.cell()] += p.nParticle()*dUTrans_[i];
             cloud.UCoeff()[p.cell()] +=
