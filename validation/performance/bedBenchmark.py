@@ -220,10 +220,16 @@ STOCK = '''
 
 
 def foam_case(path, case, n, steps, law, ranks, split, subSteps, cellSize,
-              balance=False, legs=1):
+              balance=False, legs=1, divisor=1):
     (L, W, H), centres = geometry(case, n)
     h = cellSize*D
     cells = [max(1, int(L/h)), max(1, int(W/h)), max(1, int(H/h))]
+    # Along the split axis a multiple of every rank count run (cells of at
+    # least h still): the simple decomposition shares cells by count, so
+    # an odd row would be cut in two along its length, one rank taking a
+    # row more of the sand and each rank's box reaching over that row
+    a = 'xyz'.index(split)
+    cells[a] = divisor*max(1, int((L, W, H)[a]/h/divisor))
     for sub in ('0', 'constant', 'system'):
         os.makedirs(os.path.join(path, sub), exist_ok=True)
     w = lambda name, text: open(os.path.join(path, name), 'w').write(text)
@@ -524,6 +530,9 @@ def main():
     sizes = [int(float(s)) for s in args.sizes.split(',')]
     ranks = [int(r) for r in args.ranks.split(',')]
     codes = args.codes.split(',')
+    divisor = 1
+    for r in ranks:
+        divisor = divisor*r//math.gcd(divisor, r)
     results = {}
     for n in sizes:
         for np_ in ranks:
@@ -545,7 +554,7 @@ def main():
                         count = foam_case(path, args.case, n, args.steps,
                                           code, np_, args.split,
                                           args.subSteps, args.cellSize,
-                                          args.balance, legs)
+                                          args.balance, legs, divisor)
                         r = run_foam(path, np_, legs, args.steps,
                                      args.subSteps)
                     steps, seconds, rss, anon, ke, cn, whole = r
