@@ -17,17 +17,40 @@ Each must agree with the serial run on the particle count exactly, on
 the mass to 1e-8 and on the linear kinetic energy of every step to KE_TOL
 relative: forces are summed in another order on two ranks, so round-off
 may differ, and it grows through the bed's contacts where the spheres
-cross the cut (greenSandFast across the fall: 5.5e-8; pairCollision: 0;
-down the middle both 0; 2026-12-22).
+cross the cut (2026-12-23: 0 on both engines, both splits, to the log's
+ten digits; greenSandFast across the fall was 5.5e-8 while it dropped
+the histories of the pairs whose particle changed processor).
+
+On greenSandFast, a third: the collapsing column of validation/performance
+(bedBenchmark.py --case column, 9826 spheres, cohesion off), cut through
+the column by the particles at the start (weightField, along the run-out
+x), 100 fluid steps of 20 sub-steps: the sand slumps across the cut in
+contact, so pairs whose tangential and rolling springs are loaded change
+processor. The processor a particle leaves sends its pairs' histories to
+the one it enters; the linear and rotational kinetic energy of every step
+must agree with the serial run to COLUMN_TOL relative. With the
+histories dropped at the crossing (the engine before 2026-12-23) the
+rotational energy was 7.5e-4 off by the 30th step and 3.8e-2 by the
+60th; with them carried the two runs print the same ten digits to the
+84th and differ by 6.9e-10 at the 100th (2026-12-23).
 """
 import os
 import re
+import shutil
 import subprocess
+import sys
 
 import verification as V
 from settlingBed import log_series
 
-KE_TOL = {'down the middle': 1e-8, 'by the particles': 1e-6}
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                '..', 'performance'))
+import bedBenchmark as B  # noqa: E402
+
+KE_TOL = {'down the middle': 1e-8, 'by the particles': 1e-8}
+COLUMN_N = 10000        # about; the lattice makes 9826
+COLUMN_STEPS = 2000     # DEM steps: 100 fluid steps of 20
+COLUMN_TOL = 1e-7       # 145 times the carried histories' 6.9e-10
 CELLS = (6, 16, 6)              # system/blockMeshDict: 24 x 64 x 24 mm
 BOX = (0.024, 0.064, 0.024)     # [m]
 
@@ -39,6 +62,18 @@ def write_weights(case):
     points = [tuple(float(v) for v in m.groups()) for m in
               re.finditer(r'^\((\S+) (\S+) (\S+)\)$', text, re.M)]
     V.write_cell_weights(case, points, BOX, CELLS)
+
+
+def column(ranks):
+    """The collapsing column on RANKS ranks; its solver log."""
+    path = os.path.join(V.BUILD, 'parallel-column-np%d' % ranks)
+    if os.path.exists(path):
+        shutil.rmtree(path)
+    B.foam_case(path, 'column', COLUMN_N, COLUMN_STEPS, 'fast', ranks, 'x',
+                20, 4, balance=True, divisor=2)
+    if ranks == 1:
+        return V.run_commands(path, [['blockMesh'], ['sandShotFoam']])
+    return V.run_parallel(path, np=ranks)
 
 
 def main():
@@ -76,6 +111,23 @@ def main():
                 abs_tol=1e-8)
         V.check('largest relative difference of kinetic energy', worst_k, 0,
                 abs_tol=KE_TOL[label])
+
+    if os.environ.get('SANDSHOT_COLLISION_MODEL') == 'greenSandFast':
+        serial_log, parallel_log = column(1), column(2)
+        s, p = log_series(serial_log), log_series(parallel_log)
+        V.header('Collapsing column, 100 fluid steps: serial against 2 '
+                 'ranks cut through it')
+        V.check('steps', len(p), len(s), 0)
+        V.check('particles at the end', p[-1]['n'], s[-1]['n'], 0)
+        carried = sum(int(c) for c in re.findall(
+            r'(\d+) pair histories from another processor', parallel_log))
+        V.bound('pair histories taken from another processor', carried,
+                lower=1)
+        for key, name in (('ke', 'linear'), ('rke', 'rotational')):
+            worst = max(abs(a[key] - c[key])/c[key] for a, c in zip(p, s)
+                        if c[key] > 0)
+            V.check('largest relative difference of %s kinetic energy'
+                    % name, worst, 0, abs_tol=COLUMN_TOL)
     V.finish()
 
 

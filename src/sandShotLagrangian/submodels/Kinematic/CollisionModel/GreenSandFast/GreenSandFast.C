@@ -56,6 +56,7 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     mixedBuilds_(false),
     rebuilds_(0),
     partialRebuilds_(0),
+    crossedHistories_(0),
     steps_(0)
 {
     const dictionary& coeffs = this->coeffDict();
@@ -553,6 +554,7 @@ void Foam::GreenSandFast<CloudType>::advance
 
     const label rebuilds0 = rebuilds_;
     const label partialRebuilds0 = partialRebuilds_;
+    const label crossed0 = crossedHistories_;
     if (!sameParticles)
     {
         buildNeighbours
@@ -608,7 +610,9 @@ void Foam::GreenSandFast<CloudType>::advance
         // state crosses at every sub-step (the parallel runs' traffic)
         Info<< ", " << returnReduce(label(x_.size()) - nReal_,
                                     sumOp<label>())
-            << " images lent";
+            << " images lent, "
+            << returnReduce(crossedHistories_ - crossed0, sumOp<label>())
+            << " pair histories from another processor";
     }
     Info<< endl;
 }

@@ -157,6 +157,66 @@ private:
         label rowMax;
     };
 
+    //- Rows by particle identity, open-addressed: a rebuild after
+    //  particles crossed processors (or were injected) finds each entry's
+    //  last row once; std::unordered_map's node a particle took 5 % of a
+    //  2-rank flowing column's samples in malloc and free
+    class identityTable
+    {
+        std::vector<uint64_t> keys_;
+        std::vector<label> rows_;
+        int shift_;
+
+        label slot(const uint64_t key) const
+        {
+            // Fibonacci hashing: the keys' consecutive ids spread over
+            // the high bits
+            return label((key*0x9E3779B97F4A7C15ull) >> shift_);
+        }
+
+    public:
+
+        explicit identityTable(const label n)
+        {
+            int bits = 4;
+            while ((label(1) << bits) < 2*n) ++bits;
+            keys_.assign(size_t(1) << bits, 0);
+            rows_.assign(size_t(1) << bits, -1);
+            shift_ = 64 - bits;
+        }
+
+        void insert(const uint64_t key, const label row)
+        {
+            const label mask = label(rows_.size()) - 1;
+            label s = slot(key);
+            while (rows_[s] >= 0 && keys_[s] != key) s = (s + 1) & mask;
+            keys_[s] = key;
+            rows_[s] = row;
+        }
+
+        //- The row of key, -1 if none
+        label find(const uint64_t key) const
+        {
+            const label mask = label(rows_.size()) - 1;
+            for (label s = slot(key); rows_[s] >= 0; s = (s + 1) & mask)
+            {
+                if (keys_[s] == key) return rows_[s];
+            }
+            return -1;
+        }
+    };
+
+    //- The pair histories of particles that came in from another
+    //  processor, sent by the one whose last list held them: by the
+    //  particle's new row (start, a run for each real particle), the other
+    //  particle's identity and the pair's two histories from this side
+    struct crossedPairs
+    {
+        std::vector<label> start;
+        std::vector<uint64_t> other;
+        std::vector<contactLaw::vec3> history, rollingHistory;
+    };
+
 
     // Private data
 
@@ -304,6 +364,9 @@ private:
 
             label rebuilds_;
             label partialRebuilds_;
+
+            //- Pair histories taken from another processor's last list
+            label crossedHistories_;
             label steps_;
 
 
@@ -340,6 +403,16 @@ private:
 
         //- Parallel: the lent particles' state after a sub-step's drift
         void updateHalo();
+
+        //- Parallel, after particles crossed processors: the last list's
+        //  histories of the pairs of those that left (lastRowOf: the new
+        //  entries' last rows) to the other processors, and the ones sent
+        //  here filed under their particles' new rows
+        void exchangeCrossedHistories
+        (
+            const std::vector<label>& lastRowOf,
+            crossedPairs& crossed
+        ) const;
 
         //- The per-entry arrays (particles and their images) sized n
         void resizeEntries(const label n);
@@ -408,16 +481,19 @@ private:
 
         //- The histories of particle i's new row from source: its records,
         //  this fluid step's list (by identity) or the last step's (by
-        //  origProc and origId, the pair listed from either end); the
-        //  rolling ones too when rollingHistory is not empty
-        void carryHistories
+        //  origProc and origId, lastRowOf: each entry's row in it, -1 if
+        //  none; the pair listed from either end, or sent with a particle
+        //  that crossed from another processor: how many came so is
+        //  returned); the rolling ones too when rollingHistory is not empty
+        label carryHistories
         (
             const label i,
             const historySource source,
             const std::vector<label>& start,
             const std::vector<label>& nbr,
             const std::vector<int64_t>& oldIdentity,
-            const std::unordered_map<uint64_t, label>& lastRow,
+            const std::vector<label>& lastRowOf,
+            const crossedPairs& crossed,
             std::vector<contactLaw::vec3>& history,
             std::vector<contactLaw::vec3>& rollingHistory
         ) const;

@@ -142,6 +142,136 @@ void Foam::GreenSandFast<CloudType>::updateHalo()
 
 
 template<class CloudType>
+void Foam::GreenSandFast<CloudType>::exchangeCrossedHistories
+(
+    const std::vector<label>& lastRowOf,
+    crossedPairs& crossed
+) const
+{
+    using contactLaw::isZero;
+    using contactLaw::vec3;
+
+    // A pair both of whose particles stayed keeps its history here; one of
+    // a particle that left was held in this list only, while on its new
+    // processor it was a pair of two images (or of an image and a particle
+    // whose row did not hold it), not listed: it goes there, or the new
+    // processor would start its spring from zero while the pair's other
+    // particle, still here, kept it
+    const label nLast = label(nbrStart_.size()) - 1;
+    std::vector<char> stayed(nLast, 0);
+    for (label a = 0; a < nReal_; ++a)
+    {
+        if (lastRowOf[a] >= 0) stayed[lastRowOf[a]] = 1;
+    }
+    const bool rolling =
+        !rollingHistory_.empty() && rollingHistory_.size() == history_.size();
+
+    DynamicList<label> ids;
+    DynamicList<vector> values;
+    for (label i = 0; i < nLast; ++i)
+    {
+        for (label q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
+        {
+            const label j = nbr_[q];
+            const vec3 hr = rolling ? rollingHistory_[q] : vec3();
+            if
+            (
+                (stayed[i] && (j >= nLast || stayed[j]))
+             || (isZero(history_[q]) && isZero(hr))
+            )
+            {
+                continue;
+            }
+            ids.append(lastOrigProc_[i]);
+            ids.append(lastOrigId_[i]);
+            ids.append(lastOrigProc_[j]);
+            ids.append(lastOrigId_[j]);
+            values.append(toFoam(history_[q]));
+            values.append(toFoam(hr));
+        }
+    }
+
+    // To every processor, as the halo (where it left to is not known here)
+    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    for (label proc = 0; proc < Pstream::nProcs(); ++proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        UOPstream toProc(proc, buffers);
+        toProc << labelList(ids) << vectorField(values);
+    }
+    buffers.finishedSends();
+
+    // Filed under whichever of the pair is a particle here now, from its
+    // side (the other's history is the negative)
+    identityTable rowOf(nReal_);
+    for (label a = 0; a < nReal_; ++a)
+    {
+        rowOf.insert(identityKey(origProc_[a], origId_[a]), a);
+    }
+    std::vector<std::pair<label, label>> filed;
+    std::vector<uint64_t> others;
+    std::vector<vec3> histories;
+    for (label proc = 0; proc < Pstream::nProcs(); ++proc)
+    {
+        if (proc == Pstream::myProcNo()) continue;
+        UIPstream fromProc(proc, buffers);
+        const labelList pairIds(fromProc);
+        const vectorField pairValues(fromProc);
+        for (label p = 0; p < pairIds.size()/4; ++p)
+        {
+            const uint64_t keyA = identityKey(pairIds[4*p], pairIds[4*p+1]);
+            const uint64_t keyB =
+                identityKey(pairIds[4*p + 2], pairIds[4*p + 3]);
+            const label a = rowOf.find(keyA);
+            const label b = rowOf.find(keyB);
+            const vec3 h = toContact(pairValues[2*p]);
+            const vec3 hr = toContact(pairValues[2*p + 1]);
+            if (a >= 0)
+            {
+                filed.emplace_back(a, label(others.size()));
+                others.push_back(keyB);
+                histories.push_back(h);
+                histories.push_back(hr);
+            }
+            if (b >= 0)
+            {
+                filed.emplace_back(b, label(others.size()));
+                others.push_back(keyA);
+                histories.push_back(-h);
+                histories.push_back(-hr);
+            }
+        }
+    }
+    if (filed.empty())
+    {
+        return;
+    }
+
+    // By row: a run of entries for each particle here
+    crossed.start.assign(nReal_ + 1, 0);
+    for (const auto& f : filed)
+    {
+        ++crossed.start[f.first + 1];
+    }
+    for (label a = 0; a < nReal_; ++a)
+    {
+        crossed.start[a + 1] += crossed.start[a];
+    }
+    std::vector<label> fill(crossed.start.begin(), crossed.start.end() - 1);
+    crossed.other.resize(filed.size());
+    crossed.history.resize(filed.size());
+    crossed.rollingHistory.resize(filed.size());
+    for (const auto& f : filed)
+    {
+        const label c = fill[f.first]++;
+        crossed.other[c] = others[f.second];
+        crossed.history[c] = histories[2*f.second];
+        crossed.rollingHistory[c] = histories[2*f.second + 1];
+    }
+}
+
+
+template<class CloudType>
 void Foam::GreenSandFast<CloudType>::findCyclics()
 {
     const polyMesh& mesh = this->owner().mesh();

@@ -41,20 +41,31 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     }
     const std::vector<int64_t> oldIdentity(identity_);
 
-    // The last fluid step's particles by (origProc, origId): the real ones'
-    // rows of the list not yet rebuilt
-    std::unordered_map<uint64_t, label> lastRow;
+    buildGhosts(2*rMax + skin_);
+    exchangeHalo(2*rMax + skin_);
+
+    // Each entry's row in the last fluid step's list (by origProc and
+    // origId: the real ones' rows not yet rebuilt), -1 if it had none
+    std::vector<label> lastRowOf;
     if (source == historySource::lastStep)
     {
         const label nLast = label(nbrStart_.size()) - 1;
-        lastRow.reserve(nLast);
+        identityTable lastRow(nLast);
         for (label i = 0; i < nLast; ++i)
         {
-            lastRow[identityKey(lastOrigProc_[i], lastOrigId_[i])] = i;
+            lastRow.insert(identityKey(lastOrigProc_[i], lastOrigId_[i]), i);
+        }
+        lastRowOf.resize(x_.size());
+        for (label a = 0; a < label(x_.size()); ++a)
+        {
+            lastRowOf[a] = lastRow.find(identityKey(origProc_[a], origId_[a]));
         }
     }
-    buildGhosts(2*rMax + skin_);
-    exchangeHalo(2*rMax + skin_);
+    crossedPairs crossed;
+    if (source == historySource::lastStep && Pstream::parRun())
+    {
+        exchangeCrossedHistories(lastRowOf, crossed);
+    }
 
     particleGrid grid;
     binParticles(2*rMax + skin_, grid);
@@ -79,10 +90,10 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
         listCandidates(i, grid, nbr, nPairs);
         start[i + 1] = nPairs;
 
-        carryHistories
+        crossedHistories_ += carryHistories
         (
-            i, source, start, nbr, oldIdentity, lastRow, history,
-            rollingHistory
+            i, source, start, nbr, oldIdentity, lastRowOf, crossed,
+            history, rollingHistory
         );
     }
 
@@ -477,14 +488,15 @@ void Foam::GreenSandFast<CloudType>::listCandidates
 
 
 template<class CloudType>
-void Foam::GreenSandFast<CloudType>::carryHistories
+Foam::label Foam::GreenSandFast<CloudType>::carryHistories
 (
     const label i,
     const historySource source,
     const std::vector<label>& start,
     const std::vector<label>& nbr,
     const std::vector<int64_t>& oldIdentity,
-    const std::unordered_map<uint64_t, label>& lastRow,
+    const std::vector<label>& lastRowOf,
+    const crossedPairs& crossed,
     std::vector<contactLaw::vec3>& history,
     std::vector<contactLaw::vec3>& rollingHistory
 ) const
@@ -495,6 +507,7 @@ void Foam::GreenSandFast<CloudType>::carryHistories
     // was on then (a restart from the constant torque starts them at zero)
     const bool rolling =
         !rollingHistory.empty() && rollingHistory_.size() == history_.size();
+    label fromCrossed = 0;
 
     // The rows are short: the search is per rebuild, not per pair and
     // sub-step
@@ -556,10 +569,8 @@ void Foam::GreenSandFast<CloudType>::carryHistories
         auto lastHistory =
             [&](const label a, const label b, vec3& h, vec3& hr)
         {
-            const auto iter =
-                lastRow.find(identityKey(origProc_[a], origId_[a]));
-            if (iter == lastRow.end()) return false;
-            const label row = iter->second;
+            const label row = lastRowOf[a];
+            if (row < 0) return false;
             for (label q = nbrStart_[row]; q < nbrStart_[row + 1]; ++q)
             {
                 const label other = nbr_[q];
@@ -590,8 +601,26 @@ void Foam::GreenSandFast<CloudType>::carryHistories
                 history[k] = -h;
                 if (rolling) rollingHistory[k] = -hr;
             }
+            else if (!crossed.start.empty())
+            {
+                const uint64_t key = identityKey(origProc_[j], origId_[j]);
+                for (label c = crossed.start[i]; c < crossed.start[i+1]; ++c)
+                {
+                    if (crossed.other[c] == key)
+                    {
+                        history[k] = crossed.history[c];
+                        if (rolling)
+                        {
+                            rollingHistory[k] = crossed.rollingHistory[c];
+                        }
+                        ++fromCrossed;
+                        break;
+                    }
+                }
+            }
         }
     }
+    return fromCrossed;
 }
 
 
