@@ -33,6 +33,15 @@ histories dropped at the crossing (the engine before 2026-12-23) the
 rotational energy was 7.5e-4 off by the 30th step and 3.8e-2 by the
 60th; with them carried the two runs print the same ten digits to the
 84th and differ by 6.9e-10 at the 100th (2026-12-23).
+
+And the 1e4 bed of bedBenchmark.py (10051 spheres on a lattice) on 2
+ranks cut at mid-box, which runs through a plane of sphere centres: those
+spheres change processor at every step, in both directions, and the
+engine keeps its list through each such renumbering (renumberRows), its
+search of all pairs (checkNeighbourList) checking at every sub-step that
+every touching pair is listed, once. A renumbering that took the pair of
+two spheres crossing each other's way from the last list as well as from
+the search listed it twice (found by this check, 2026-12-23).
 """
 import os
 import re
@@ -74,6 +83,21 @@ def column(ranks):
     if ranks == 1:
         return V.run_commands(path, [['blockMesh'], ['sandShotFoam']])
     return V.run_parallel(path, np=ranks)
+
+
+def crossing_bed():
+    """The 1e4 bed on 2 ranks, its cut through a plane of centres, with
+    the list checked at every sub-step; its solver log."""
+    path = os.path.join(V.BUILD, 'parallel-bed-np2')
+    if os.path.exists(path):
+        shutil.rmtree(path)
+    B.foam_case(path, 'bed', 10000, 200, 'fast', 2, 'x', 20, 4, divisor=2)
+    cloud = os.path.join(path, 'constant', 'sandCloudProperties')
+    text = open(cloud).read()
+    open(cloud, 'w').write(text.replace(
+        'partialRebuild false;',
+        'partialRebuild false; checkNeighbourList true;'))
+    return V.run_parallel(path)
 
 
 def main():
@@ -128,6 +152,14 @@ def main():
                         if c[key] > 0)
             V.check('largest relative difference of %s kinetic energy'
                     % name, worst, 0, abs_tol=COLUMN_TOL)
+
+        log = crossing_bed()
+        V.header('Bed cut through a plane of centres, 2 ranks: the list '
+                 'kept through the crossings, checked')
+        steps = re.findall(r'greenSandFast: \d+ sub-steps', log)
+        V.check('steps run, every sub-step checked', len(steps), 10, 0)
+        V.bound('steps whose list was renumbered',
+                len(re.findall(r'renumbered', log)), lower=1)
     V.finish()
 
 

@@ -57,6 +57,7 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     rebuilds_(0),
     partialRebuilds_(0),
     crossedHistories_(0),
+    renumberings_(0),
     steps_(0)
 {
     const dictionary& coeffs = this->coeffDict();
@@ -555,6 +556,7 @@ void Foam::GreenSandFast<CloudType>::advance
     const label rebuilds0 = rebuilds_;
     const label partialRebuilds0 = partialRebuilds_;
     const label crossed0 = crossedHistories_;
+    const label renumberings0 = renumberings_;
     if (!sameParticles)
     {
         buildNeighbours
@@ -604,6 +606,10 @@ void Foam::GreenSandFast<CloudType>::advance
             << " of the moved rows)";
     }
     Info<< (sameParticles ? " (list kept from the last step)" : "");
+    if (renumberings_ != renumberings0)
+    {
+        Info<< " (list kept through the crossings, renumbered)";
+    }
     if (Pstream::parRun())
     {
         // The halo: images of other processors' particles held here, whose

@@ -215,6 +215,10 @@ private:
         std::vector<label> start;
         std::vector<uint64_t> other;
         std::vector<contactLaw::vec3> history, rollingHistory;
+
+        //- The arrivals (rows here) and where their rows were last built
+        std::vector<label> builtRow;
+        std::vector<contactLaw::vec3> builtAt;
     };
 
 
@@ -367,6 +371,9 @@ private:
 
             //- Pair histories taken from another processor's last list
             label crossedHistories_;
+
+            //- Lists kept through a renumbering (renumberRows)
+            label renumberings_;
             label steps_;
 
 
@@ -446,9 +453,9 @@ private:
         //  their histories (the bound that keeps it valid: subStep)
         void rebuildMoved();
 
-        //- Whether every touching pair of real particles (a search of
-        //  all pairs on the grid) is in the list; FatalError naming the
-        //  pair if one is not (checkNeighbourList)
+        //- Whether every touching pair of a real particle (a search of
+        //  all pairs on the grid, images included) is in the list, once;
+        //  FatalError naming the pair if one is not (checkNeighbourList)
         void checkList() const;
 
         //- The particles and images on a grid of cells at least reach wide
@@ -497,6 +504,33 @@ private:
             std::vector<contactLaw::vec3>& history,
             std::vector<contactLaw::vec3>& rollingHistory
         ) const;
+
+        //- The last fluid step's history of the pair (i, j) from i's
+        //  side: from the row of either in the last list (lastRowOf), else
+        //  sent with a particle that crossed; 0 if none, 1 if from here,
+        //  2 if from another processor
+        label lastHistory
+        (
+            const label i,
+            const label j,
+            const std::vector<label>& lastRowOf,
+            const crossedPairs& crossed,
+            contactLaw::vec3& h,
+            contactLaw::vec3& hr
+        ) const;
+
+        //- Parallel, after particles crossed processors with none moved
+        //  half the skin: the last list kept, its pairs renumbered (each in
+        //  the row of its real particle, the lower if both are), and only
+        //  the arrivals' rows searched (within reach). Its rows keep their
+        //  builds' positions: an arrival's sent by the processor it left;
+        //  false (nothing changed) if one was not
+        bool renumberRows
+        (
+            const double reach,
+            const std::vector<label>& lastRowOf,
+            const crossedPairs& crossed
+        );
 
         //- A particle's radius and mass, for its pairs' constants
         contactLaw::body massBody(const label i) const

@@ -166,10 +166,18 @@ void Foam::GreenSandFast<CloudType>::exchangeCrossedHistories
     const bool rolling =
         !rollingHistory_.empty() && rollingHistory_.size() == history_.size();
 
-    DynamicList<label> ids;
-    DynamicList<vector> values;
+    DynamicList<label> ids, leftIds;
+    DynamicList<vector> values, leftBuilds;
     for (label i = 0; i < nLast; ++i)
     {
+        if (!stayed[i])
+        {
+            // And where its row was built: the new processor may keep the
+            // list if it knows that (renumberRows)
+            leftIds.append(lastOrigProc_[i]);
+            leftIds.append(lastOrigId_[i]);
+            leftBuilds.append(toFoam(xBuild_[i]));
+        }
         for (label q = nbrStart_[i]; q < nbrStart_[i + 1]; ++q)
         {
             const label j = nbr_[q];
@@ -197,7 +205,8 @@ void Foam::GreenSandFast<CloudType>::exchangeCrossedHistories
     {
         if (proc == Pstream::myProcNo()) continue;
         UOPstream toProc(proc, buffers);
-        toProc << labelList(ids) << vectorField(values);
+        toProc << labelList(ids) << vectorField(values)
+            << labelList(leftIds) << vectorField(leftBuilds);
     }
     buffers.finishedSends();
 
@@ -217,6 +226,18 @@ void Foam::GreenSandFast<CloudType>::exchangeCrossedHistories
         UIPstream fromProc(proc, buffers);
         const labelList pairIds(fromProc);
         const vectorField pairValues(fromProc);
+        const labelList builtIds(fromProc);
+        const vectorField builds(fromProc);
+        for (label b = 0; b < builds.size(); ++b)
+        {
+            const label a =
+                rowOf.find(identityKey(builtIds[2*b], builtIds[2*b + 1]));
+            if (a >= 0)
+            {
+                crossed.builtRow.push_back(a);
+                crossed.builtAt.push_back(toContact(builds[b]));
+            }
+        }
         for (label p = 0; p < pairIds.size()/4; ++p)
         {
             const uint64_t keyA = identityKey(pairIds[4*p], pairIds[4*p+1]);

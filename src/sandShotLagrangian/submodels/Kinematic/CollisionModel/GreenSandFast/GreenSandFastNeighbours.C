@@ -65,6 +65,13 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     if (source == historySource::lastStep && Pstream::parRun())
     {
         exchangeCrossedHistories(lastRowOf, crossed);
+
+        // Particles crossed processors, none moved half the skin: the
+        // list kept, renumbered, where the arrivals' builds are known
+        if (renumberRows(2*rMax + skin_, lastRowOf, crossed))
+        {
+            return;
+        }
     }
 
     particleGrid grid;
@@ -308,6 +315,17 @@ void Foam::GreenSandFast<CloudType>::checkList() const
     {
         for (label k = nbrStart_[i]; k < nbrStart_[i + 1]; ++k)
         {
+            // A pair once, in the row of the lower number (an image's
+            // number is above every real particle's)
+            if (nbr_[k] <= i || row[nbr_[k]] == i)
+            {
+                FatalErrorInFunction
+                    << "Particle " << nbr_[k] << " is listed "
+                    << (nbr_[k] <= i ? "in the higher row " : "twice in row ")
+                    << i << " of the neighbour list of " << typeName
+                    << " (" << rebuilds_ << " rebuilds, " << renumberings_
+                    << " renumberings)" << nl << exit(FatalError);
+            }
             row[nbr_[k]] = i;
         }
         visitNearby(i, grid, [&](const label q)
@@ -563,64 +581,258 @@ Foam::label Foam::GreenSandFast<CloudType>::carryHistories
     }
     else
     {
-        // The pair was listed from either end (a particle that came in
-        // from another processor is numbered after those already here;
-        // an image goes by its particle's origProc and origId)
-        auto lastHistory =
-            [&](const label a, const label b, vec3& h, vec3& hr)
-        {
-            const label row = lastRowOf[a];
-            if (row < 0) return false;
-            for (label q = nbrStart_[row]; q < nbrStart_[row + 1]; ++q)
-            {
-                const label other = nbr_[q];
-                if
-                (
-                    lastOrigId_[other] == origId_[b]
-                 && lastOrigProc_[other] == origProc_[b]
-                )
-                {
-                    h = history_[q];
-                    hr = rolling ? rollingHistory_[q] : vec3();
-                    return true;
-                }
-            }
-            return false;
-        };
         for (label k = start[i]; k < start[i + 1]; ++k)
         {
-            const label j = nbr[k];
             vec3 h, hr;
-            if (lastHistory(i, j, h, hr))
+            const label found =
+                lastHistory(i, nbr[k], lastRowOf, crossed, h, hr);
+            if (found)
             {
                 history[k] = h;
                 if (rolling) rollingHistory[k] = hr;
             }
-            else if (lastHistory(j, i, h, hr))
-            {
-                history[k] = -h;
-                if (rolling) rollingHistory[k] = -hr;
-            }
-            else if (!crossed.start.empty())
-            {
-                const uint64_t key = identityKey(origProc_[j], origId_[j]);
-                for (label c = crossed.start[i]; c < crossed.start[i+1]; ++c)
-                {
-                    if (crossed.other[c] == key)
-                    {
-                        history[k] = crossed.history[c];
-                        if (rolling)
-                        {
-                            rollingHistory[k] = crossed.rollingHistory[c];
-                        }
-                        ++fromCrossed;
-                        break;
-                    }
-                }
-            }
+            fromCrossed += (found == 2);
         }
     }
     return fromCrossed;
+}
+
+
+template<class CloudType>
+Foam::label Foam::GreenSandFast<CloudType>::lastHistory
+(
+    const label i,
+    const label j,
+    const std::vector<label>& lastRowOf,
+    const crossedPairs& crossed,
+    contactLaw::vec3& h,
+    contactLaw::vec3& hr
+) const
+{
+    using contactLaw::vec3;
+
+    const bool rolling =
+        !rollingHistory_.empty() && rollingHistory_.size() == history_.size();
+
+    // The pair was listed from either end (a particle that came in from
+    // another processor is numbered after those already here; an image
+    // goes by its particle's origProc and origId)
+    auto inRow = [&](const label a, const label b, vec3& ha, vec3& hra)
+    {
+        const label row = lastRowOf[a];
+        if (row < 0) return false;
+        for (label q = nbrStart_[row]; q < nbrStart_[row + 1]; ++q)
+        {
+            const label other = nbr_[q];
+            if
+            (
+                lastOrigId_[other] == origId_[b]
+             && lastOrigProc_[other] == origProc_[b]
+            )
+            {
+                ha = history_[q];
+                hra = rolling ? rollingHistory_[q] : vec3();
+                return true;
+            }
+        }
+        return false;
+    };
+    if (inRow(i, j, h, hr))
+    {
+        return 1;
+    }
+    if (inRow(j, i, h, hr))
+    {
+        h = -h;
+        hr = -hr;
+        return 1;
+    }
+    if (!crossed.start.empty() && i < nReal_)
+    {
+        const uint64_t key = identityKey(origProc_[j], origId_[j]);
+        for (label c = crossed.start[i]; c < crossed.start[i + 1]; ++c)
+        {
+            if (crossed.other[c] == key)
+            {
+                h = crossed.history[c];
+                hr = crossed.rollingHistory[c];
+                return 2;
+            }
+        }
+    }
+    return 0;
+}
+
+
+template<class CloudType>
+bool Foam::GreenSandFast<CloudType>::renumberRows
+(
+    const double reach,
+    const std::vector<label>& lastRowOf,
+    const crossedPairs& crossed
+)
+{
+    using contactLaw::vec3;
+
+    const label n = nReal_;
+    const label nAll = label(x_.size());
+    const label nLast = label(nbrStart_.size()) - 1;
+
+    // Where each row was built: a particle that stayed, here; one that
+    // arrived, on the processor it left (its pairs with those that stayed
+    // are in their rows, from when it was an image here; the half-skin
+    // check from those positions keeps every pair listed, as before)
+    std::vector<vec3> build(n);
+    std::vector<char> arrived(n, 0);
+    for (label i = 0; i < n; ++i)
+    {
+        if (lastRowOf[i] >= 0)
+        {
+            build[i] = xBuild_[lastRowOf[i]];
+        }
+        else
+        {
+            arrived[i] = 1;
+        }
+    }
+    for (size_t c = 0; c < crossed.builtRow.size(); ++c)
+    {
+        const label a = crossed.builtRow[c];
+        if (arrived[a] == 1)
+        {
+            build[a] = crossed.builtAt[c];
+            arrived[a] = 2;
+        }
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        if (arrived[i] == 1)
+        {
+            return false;
+        }
+    }
+
+    // The last list's entries by their number now (-1: gone from reach)
+    identityTable now(nAll);
+    for (label a = 0; a < nAll; ++a)
+    {
+        now.insert(identityKey(origProc_[a], origId_[a]), a);
+    }
+    std::vector<label> newOf(lastOrigProc_.size());
+    for (label e = 0; e < label(newOf.size()); ++e)
+    {
+        newOf[e] = now.find(identityKey(lastOrigProc_[e], lastOrigId_[e]));
+    }
+
+    // Each kept pair of a particle that stayed in the row of its real
+    // particle (the lower number if both are), its histories from that
+    // side; then the arrivals' rows searched for the pairs they have with
+    // the images and with each other (a pair of an arrival with one that
+    // left, say, was in the last list too: it is taken from the search)
+    const bool rolling = contactLaw::rollingSpring(pair_.parameters());
+    const bool rollingKept =
+        rolling && rollingHistory_.size() == history_.size();
+    std::vector<label> rowOf, partner;
+    std::vector<vec3> history, rollingHistory;
+    rowOf.reserve(nbr_.size());
+    partner.reserve(nbr_.size());
+    history.reserve(nbr_.size());
+    rollingHistory.reserve(rolling ? nbr_.size() : 0);
+    for (label r = 0; r < nLast; ++r)
+    {
+        const label i = newOf[r];
+        for (label q = nbrStart_[r]; q < nbrStart_[r + 1]; ++q)
+        {
+            const label j = newOf[nbr_[q]];
+            const bool iStayed = i >= 0 && i < n && !arrived[i];
+            const bool jStayed = j >= 0 && j < n && !arrived[j];
+            if (i < 0 || j < 0 || !(iStayed || jStayed))
+            {
+                continue;
+            }
+            const bool fromI = i < n && (j >= n || i < j);
+            const double sign = fromI ? 1 : -1;
+            rowOf.push_back(fromI ? i : j);
+            partner.push_back(fromI ? j : i);
+            history.push_back(sign*history_[q]);
+            if (rolling)
+            {
+                rollingHistory.push_back
+                (
+                    rollingKept ? sign*rollingHistory_[q] : vec3()
+                );
+            }
+        }
+    }
+
+    particleGrid grid;
+    binParticles(reach, grid);
+    std::vector<label> candidates(9*grid.rowMax + 1);
+    label fromCrossed = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        if (!arrived[i])
+        {
+            continue;
+        }
+        label nFound = 0;
+        listCandidates(i, grid, candidates, nFound);
+        for (label k = 0; k < nFound; ++k)
+        {
+            const label j = candidates[k];
+            if (j < n && !arrived[j])
+            {
+                // With one that stayed: in the kept rows
+                continue;
+            }
+            vec3 h, hr;
+            const label found = lastHistory(i, j, lastRowOf, crossed, h, hr);
+            fromCrossed += (found == 2);
+            rowOf.push_back(i);
+            partner.push_back(j);
+            history.push_back(h);
+            if (rolling)
+            {
+                rollingHistory.push_back(rollingKept ? hr : vec3());
+            }
+        }
+    }
+    crossedHistories_ += fromCrossed;
+
+    // By row, each row's pairs in the order found
+    std::vector<label> start(n + 1, 0);
+    for (const label i : rowOf)
+    {
+        ++start[i + 1];
+    }
+    for (label i = 0; i < n; ++i)
+    {
+        start[i + 1] += start[i];
+    }
+    const label nPairs = start[n];
+    std::vector<label> nbr(nPairs);
+    std::vector<vec3> sortedHistory(nPairs);
+    std::vector<vec3> sortedRolling(rolling ? nPairs : 0);
+    {
+        std::vector<label> fill(start.begin(), start.end() - 1);
+        for (size_t p = 0; p < rowOf.size(); ++p)
+        {
+            const label k = fill[rowOf[p]]++;
+            nbr[k] = partner[p];
+            sortedHistory[k] = history[p];
+            if (rolling)
+            {
+                sortedRolling[k] = rollingHistory[p];
+            }
+        }
+    }
+    installList(nPairs, start, nbr, sortedHistory, sortedRolling);
+    updatePairConstants();
+
+    xBuild_.swap(build);
+    listWallCandidates();
+    ++renumberings_;
+    return true;
 }
 
 
