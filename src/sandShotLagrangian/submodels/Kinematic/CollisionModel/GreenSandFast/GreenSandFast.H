@@ -522,9 +522,10 @@ private:
         //- Parallel, after particles crossed processors with none moved
         //  half the skin: the last list kept, its pairs renumbered (each in
         //  the row of its real particle, the lower if both are), and only
-        //  the arrivals' rows searched (within reach). Its rows keep their
-        //  builds' positions: an arrival's sent by the processor it left;
-        //  false (nothing changed) if one was not
+        //  the arrivals' rows searched (reach: the list's, two skins
+        //  searched). Its rows keep their builds' positions: an arrival's
+        //  sent by the processor it left; false (nothing changed) if one
+        //  was not
         bool renumberRows
         (
             const double reach,

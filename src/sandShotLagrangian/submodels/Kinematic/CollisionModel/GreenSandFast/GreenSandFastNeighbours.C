@@ -765,9 +765,14 @@ bool Foam::GreenSandFast<CloudType>::renumberRows
         }
     }
 
+    // An arrival's row is searched now but its build position is the last
+    // whole rebuild's, which it and its partners may be up to half the skin
+    // from now, and again from there until the next rebuild: a skin either
+    // way, so the search reaches two skins (the images lent cover that
+    // while the skin is at most a diameter)
     particleGrid grid;
-    binParticles(reach, grid);
-    std::vector<label> candidates(9*grid.rowMax + 1);
+    binParticles(reach + skin_, grid);
+    std::vector<label> candidates;
     label fromCrossed = 0;
     for (label i = 0; i < n; ++i)
     {
@@ -775,16 +780,24 @@ bool Foam::GreenSandFast<CloudType>::renumberRows
         {
             continue;
         }
-        label nFound = 0;
-        listCandidates(i, grid, candidates, nFound);
-        for (label k = 0; k < nFound; ++k)
+        candidates.clear();
+        visitNearby(i, grid, [&](const label q)
         {
-            const label j = candidates[k];
-            if (j < n && !arrived[j])
+            const label other = grid.cellItems[q];
+            const vec3 d = x_[i] - grid.cellX[q];
+            const double within = r_[i] + grid.cellR[q] + 2*skin_;
+            // With one that stayed: in the kept rows
+            if
+            (
+                other > i && (other >= n || arrived[other])
+             && dot(d, d) < within*within
+            )
             {
-                // With one that stayed: in the kept rows
-                continue;
+                candidates.push_back(other);
             }
+        });
+        for (const label j : candidates)
+        {
             vec3 h, hr;
             const label found = lastHistory(i, j, lastRowOf, crossed, h, hr);
             fromCrossed += (found == 2);
