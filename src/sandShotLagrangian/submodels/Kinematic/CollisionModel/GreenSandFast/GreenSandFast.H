@@ -57,8 +57,11 @@ Description
     processor's mesh are lent to it as images through Pstream at each
     rebuild and their state at each sub-step, and the wall faces within
     reach are copied once; each processor evaluates the pairs of its own
-    particles. Cyclic patches in a parallel run are not supported (a clear
-    error).
+    particles. A particle that changes processor takes its pairs'
+    histories with it, and the list is kept through such crossings: the
+    pairs of the particles that stayed are renumbered, the arrivals' rows
+    searched (renumberRows; an injection still rebuilds the whole list).
+    Cyclic patches in a parallel run are not supported (a clear error).
 
 Usage
     In the cloud's subModels, the same coefficients as pairCollision:
@@ -79,7 +82,9 @@ Usage
 SourceFiles
     GreenSandFast.C             constructors, the fluid step (advance)
     GreenSandFastWalls.C        wall faces: bins, velocities
-    GreenSandFastHalo.C         images lent to other processors, cyclic ghosts
+    GreenSandFastHalo.C         images lent to other processors, the
+                                histories of particles that change
+                                processor, cyclic ghosts
     GreenSandFastNeighbours.C   the Verlet list and its pair histories
     GreenSandFastContacts.C     contact forces of a sub-step, collision records
 

@@ -4,7 +4,8 @@
 
 Description
     GreenSandFast: the halo: particles within reach of another processor
-    lent as images (Pstream), and the ghosts across cyclic patches.
+    lent as images (Pstream), the pair histories of the particles that
+    change processor, and the ghosts across cyclic patches.
     Included by GreenSandFast.H (template definitions).
 \*---------------------------------------------------------------------------*/
 
