@@ -29,7 +29,7 @@ contact, so pairs whose tangential and rolling springs are loaded change
 processor. The processor a particle leaves sends its pairs' histories to
 the one it enters; the linear and rotational kinetic energy of every step
 must agree with the serial run to COLUMN_TOL relative. With the
-histories dropped at the crossing (the engine before 2026-12-23) the
+histories dropped at the crossing (the engine before 5647e4b) the
 rotational energy was 7.5e-4 off by the 30th step and 3.8e-2 by the
 60th; with them carried the two runs print the same ten digits to the
 84th and differ by 6.9e-10 at the 100th (2026-12-23).
