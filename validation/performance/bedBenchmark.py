@@ -530,9 +530,7 @@ def main():
     sizes = [int(float(s)) for s in args.sizes.split(',')]
     ranks = [int(r) for r in args.ranks.split(',')]
     codes = args.codes.split(',')
-    divisor = 1
-    for r in ranks:
-        divisor = divisor*r//math.gcd(divisor, r)
+    divisor = math.lcm(*ranks)
     results = {}
     for n in sizes:
         for np_ in ranks:

@@ -419,10 +419,12 @@ private:
         //- Parallel, after particles crossed processors: the last list's
         //  histories of the pairs of those that left (lastRowOf: the new
         //  entries' last rows) to the other processors, and the ones sent
-        //  here filed under their particles' new rows
+        //  here filed under their particles' new rows (entryOf: this
+        //  build's entries by identity)
         void exchangeCrossedHistories
         (
             const std::vector<label>& lastRowOf,
+            const identityTable& entryOf,
             crossedPairs& crossed
         ) const;
 
@@ -535,7 +537,19 @@ private:
         (
             const double reach,
             const std::vector<label>& lastRowOf,
+            const identityTable& entryOf,
             const crossedPairs& crossed
+        );
+
+        //- Items by row, a stable counting sort: each row's run of the
+        //  sorted order (start, nRows + 1 entries) and each item's place
+        //  in it
+        static void sortByRow
+        (
+            const std::vector<label>& rowOfItem,
+            const label nRows,
+            std::vector<label>& start,
+            std::vector<label>& place
         );
 
         //- A particle's radius and mass, for its pairs' constants

@@ -146,6 +146,7 @@ template<class CloudType>
 void Foam::GreenSandFast<CloudType>::exchangeCrossedHistories
 (
     const std::vector<label>& lastRowOf,
+    const identityTable& entryOf,
     crossedPairs& crossed
 ) const
 {
@@ -213,12 +214,12 @@ void Foam::GreenSandFast<CloudType>::exchangeCrossedHistories
 
     // Filed under whichever of the pair is a particle here now, from its
     // side (the other's history is the negative)
-    identityTable rowOf(nReal_);
-    for (label a = 0; a < nReal_; ++a)
+    auto rowOf = [&](const uint64_t key)
     {
-        rowOf.insert(identityKey(origProc_[a], origId_[a]), a);
-    }
-    std::vector<std::pair<label, label>> filed;
+        const label a = entryOf.find(key);
+        return a < nReal_ ? a : -1;
+    };
+    std::vector<label> filedRow;
     std::vector<uint64_t> others;
     std::vector<vec3> histories;
     for (label proc = 0; proc < Pstream::nProcs(); ++proc)
@@ -232,7 +233,7 @@ void Foam::GreenSandFast<CloudType>::exchangeCrossedHistories
         for (label b = 0; b < builds.size(); ++b)
         {
             const label a =
-                rowOf.find(identityKey(builtIds[2*b], builtIds[2*b + 1]));
+                rowOf(identityKey(builtIds[2*b], builtIds[2*b + 1]));
             if (a >= 0)
             {
                 crossed.builtRow.push_back(a);
@@ -244,51 +245,42 @@ void Foam::GreenSandFast<CloudType>::exchangeCrossedHistories
             const uint64_t keyA = identityKey(pairIds[4*p], pairIds[4*p+1]);
             const uint64_t keyB =
                 identityKey(pairIds[4*p + 2], pairIds[4*p + 3]);
-            const label a = rowOf.find(keyA);
-            const label b = rowOf.find(keyB);
+            const label a = rowOf(keyA);
+            const label b = rowOf(keyB);
             const vec3 h = toContact(pairValues[2*p]);
             const vec3 hr = toContact(pairValues[2*p + 1]);
             if (a >= 0)
             {
-                filed.emplace_back(a, label(others.size()));
+                filedRow.push_back(a);
                 others.push_back(keyB);
                 histories.push_back(h);
                 histories.push_back(hr);
             }
             if (b >= 0)
             {
-                filed.emplace_back(b, label(others.size()));
+                filedRow.push_back(b);
                 others.push_back(keyA);
                 histories.push_back(-h);
                 histories.push_back(-hr);
             }
         }
     }
-    if (filed.empty())
+    if (filedRow.empty())
     {
         return;
     }
 
     // By row: a run of entries for each particle here
-    crossed.start.assign(nReal_ + 1, 0);
-    for (const auto& f : filed)
+    std::vector<label> place;
+    sortByRow(filedRow, nReal_, crossed.start, place);
+    crossed.other.resize(filedRow.size());
+    crossed.history.resize(filedRow.size());
+    crossed.rollingHistory.resize(filedRow.size());
+    for (size_t f = 0; f < filedRow.size(); ++f)
     {
-        ++crossed.start[f.first + 1];
-    }
-    for (label a = 0; a < nReal_; ++a)
-    {
-        crossed.start[a + 1] += crossed.start[a];
-    }
-    std::vector<label> fill(crossed.start.begin(), crossed.start.end() - 1);
-    crossed.other.resize(filed.size());
-    crossed.history.resize(filed.size());
-    crossed.rollingHistory.resize(filed.size());
-    for (const auto& f : filed)
-    {
-        const label c = fill[f.first]++;
-        crossed.other[c] = others[f.second];
-        crossed.history[c] = histories[2*f.second];
-        crossed.rollingHistory[c] = histories[2*f.second + 1];
+        crossed.other[place[f]] = others[f];
+        crossed.history[place[f]] = histories[2*f];
+        crossed.rollingHistory[place[f]] = histories[2*f + 1];
     }
 }
 

@@ -64,11 +64,17 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     crossedPairs crossed;
     if (source == historySource::lastStep && Pstream::parRun())
     {
-        exchangeCrossedHistories(lastRowOf, crossed);
+        // This build's entries (particles and images) by identity
+        identityTable entryOf(x_.size());
+        for (label a = 0; a < label(x_.size()); ++a)
+        {
+            entryOf.insert(identityKey(origProc_[a], origId_[a]), a);
+        }
+        exchangeCrossedHistories(lastRowOf, entryOf, crossed);
 
         // Particles crossed processors, none moved half the skin: the
         // list kept, renumbered, where the arrivals' builds are known
-        if (renumberRows(2*rMax + skin_, lastRowOf, crossed))
+        if (renumberRows(2*rMax + skin_, lastRowOf, entryOf, crossed))
         {
             return;
         }
@@ -173,8 +179,7 @@ void Foam::GreenSandFast<CloudType>::rebuildMoved()
     // A mover's pairs with the resting particles numbered before it go to
     // those particles' rows (a half list keeps a pair in the row of its
     // lower number): found from the mover's side, sorted by row
-    std::vector<label> addStart(n + 1, 0);
-    std::vector<std::pair<label, label>> added;
+    std::vector<label> addedRow, addedMover;
     for (const label m : movers_)
     {
         visitNearby(m, grid, [&](const label q)
@@ -188,22 +193,17 @@ void Foam::GreenSandFast<CloudType>::rebuildMoved()
             const double reach = r_[m] + grid.cellR[q] + skin_;
             if (dot(d, d) < reach*reach)
             {
-                added.emplace_back(other, m);
-                ++addStart[other + 1];
+                addedRow.push_back(other);
+                addedMover.push_back(m);
             }
         });
     }
-    for (label i = 0; i < n; ++i)
+    std::vector<label> addStart, place;
+    sortByRow(addedRow, n, addStart, place);
+    std::vector<label> addedTo(addedRow.size());
+    for (size_t a = 0; a < addedRow.size(); ++a)
     {
-        addStart[i + 1] += addStart[i];
-    }
-    std::vector<label> addedTo(added.size());
-    {
-        std::vector<label> fill(addStart.begin(), addStart.end() - 1);
-        for (const auto& pr : added)
-        {
-            addedTo[fill[pr.first]++] = pr.second;
-        }
+        addedTo[place[a]] = addedMover[a];
     }
 
     // The new list: a resting particle's row keeps its resting partners
@@ -215,7 +215,7 @@ void Foam::GreenSandFast<CloudType>::rebuildMoved()
     const bool rollingKept =
         rolling && rollingHistory_.size() == history_.size();
     std::vector<label> start(n + 1, 0);
-    std::vector<label> nbr(nbr_.size() + added.size() + 9*grid.rowMax);
+    std::vector<label> nbr(nbr_.size() + addedRow.size() + 9*grid.rowMax);
     std::vector<vec3> history(nbr.size());
     std::vector<vec3> rollingHistory(rolling ? nbr.size() : 0);
     label nPairs = 0;
@@ -345,6 +345,33 @@ void Foam::GreenSandFast<CloudType>::checkList() const
                     << exit(FatalError);
             }
         });
+    }
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::sortByRow
+(
+    const std::vector<label>& rowOfItem,
+    const label nRows,
+    std::vector<label>& start,
+    std::vector<label>& place
+)
+{
+    start.assign(nRows + 1, 0);
+    for (const label row : rowOfItem)
+    {
+        ++start[row + 1];
+    }
+    for (label row = 0; row < nRows; ++row)
+    {
+        start[row + 1] += start[row];
+    }
+    std::vector<label> fill(start.begin(), start.end() - 1);
+    place.resize(rowOfItem.size());
+    for (size_t item = 0; item < rowOfItem.size(); ++item)
+    {
+        place[item] = fill[rowOfItem[item]]++;
     }
 }
 
@@ -669,13 +696,13 @@ bool Foam::GreenSandFast<CloudType>::renumberRows
 (
     const double reach,
     const std::vector<label>& lastRowOf,
+    const identityTable& entryOf,
     const crossedPairs& crossed
 )
 {
     using contactLaw::vec3;
 
     const label n = nReal_;
-    const label nAll = label(x_.size());
     const label nLast = label(nbrStart_.size()) - 1;
 
     // Where each row was built: a particle that stayed, here; one that
@@ -713,15 +740,11 @@ bool Foam::GreenSandFast<CloudType>::renumberRows
     }
 
     // The last list's entries by their number now (-1: gone from reach)
-    identityTable now(nAll);
-    for (label a = 0; a < nAll; ++a)
-    {
-        now.insert(identityKey(origProc_[a], origId_[a]), a);
-    }
     std::vector<label> newOf(lastOrigProc_.size());
     for (label e = 0; e < label(newOf.size()); ++e)
     {
-        newOf[e] = now.find(identityKey(lastOrigProc_[e], lastOrigId_[e]));
+        newOf[e] =
+            entryOf.find(identityKey(lastOrigProc_[e], lastOrigId_[e]));
     }
 
     // Each kept pair of a particle that stayed in the row of its real
@@ -813,30 +836,19 @@ bool Foam::GreenSandFast<CloudType>::renumberRows
     crossedHistories_ += fromCrossed;
 
     // By row, each row's pairs in the order found
-    std::vector<label> start(n + 1, 0);
-    for (const label i : rowOf)
-    {
-        ++start[i + 1];
-    }
-    for (label i = 0; i < n; ++i)
-    {
-        start[i + 1] += start[i];
-    }
+    std::vector<label> start, place;
+    sortByRow(rowOf, n, start, place);
     const label nPairs = start[n];
     std::vector<label> nbr(nPairs);
     std::vector<vec3> sortedHistory(nPairs);
     std::vector<vec3> sortedRolling(rolling ? nPairs : 0);
+    for (size_t p = 0; p < rowOf.size(); ++p)
     {
-        std::vector<label> fill(start.begin(), start.end() - 1);
-        for (size_t p = 0; p < rowOf.size(); ++p)
+        nbr[place[p]] = partner[p];
+        sortedHistory[place[p]] = history[p];
+        if (rolling)
         {
-            const label k = fill[rowOf[p]]++;
-            nbr[k] = partner[p];
-            sortedHistory[k] = history[p];
-            if (rolling)
-            {
-                sortedRolling[k] = rollingHistory[p];
-            }
+            sortedRolling[place[p]] = rollingHistory[p];
         }
     }
     installList(nPairs, start, nbr, sortedHistory, sortedRolling);
