@@ -78,6 +78,8 @@ def column(ranks):
     path = os.path.join(V.BUILD, 'parallel-column-np%d' % ranks)
     if os.path.exists(path):
         shutil.rmtree(path)
+    # bedBenchmark's defaults: 20 DEM steps a fluid step, cells of 4
+    # diameters; cut along x by the particles, an even number of cells
     B.foam_case(path, 'column', COLUMN_N, COLUMN_STEPS, 'fast', ranks, 'x',
                 20, 4, balance=True, divisor=2)
     if ranks == 1:
@@ -91,6 +93,9 @@ def crossing_bed():
     path = os.path.join(V.BUILD, 'parallel-bed-np2')
     if os.path.exists(path):
         shutil.rmtree(path)
+    # bedBenchmark's 1e4 bed at its defaults (200 DEM steps, 20 a fluid
+    # step, cells of 4 diameters); 4 cells along x, so the cut falls at
+    # mid-box, on the middle of its 23 lattice planes
     B.foam_case(path, 'bed', 10000, 200, 'fast', 2, 'x', 20, 4, divisor=2)
     cloud = os.path.join(path, 'constant', 'sandCloudProperties')
     text = open(cloud).read()
