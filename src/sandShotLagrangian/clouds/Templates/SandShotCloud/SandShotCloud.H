@@ -80,6 +80,18 @@ public:
             if (this->solution().canEvolve())
             {
                 typename parcelType::trackingData td(*this);
+                if (isA<GreenSandFast<CloudType>>(this->collision()))
+                {
+                    // The engine advances every parcel over the whole step,
+                    // the new ones included. InjectionModel::inject would
+                    // first track each new parcel from its injection time
+                    // to the step's end (OpenFOAM's Euler step, without its
+                    // contacts, and stopped at a processor face, so that a
+                    // parallel run started another state than the serial
+                    // one): as the leapfrog's half kick its move is none,
+                    // a new parcel's force being zero
+                    td.part() = parcelType::trackingData::tpVelocityHalfStep;
+                }
                 this->solve(*this, td);
             }
         }
