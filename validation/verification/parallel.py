@@ -41,7 +41,12 @@ engine keeps its list through each such renumbering (renumberRows), its
 search of all pairs (checkNeighbourList) checking at every sub-step that
 every touching pair is listed, once. A renumbering that took the pair of
 two spheres crossing each other's way from the last list as well as from
-the search listed it twice (found by this check, 2026-12-23).
+the search listed it twice (found by this check, 2026-12-23). Its
+linear kinetic energy after the first fluid step must match the serial
+run's to FIRST_STEP_TOL: before bffa44c OpenFOAM's injection tracked each
+new sphere over the first step before the engine did, and in parallel
+that move stopped at the processor face, so the spheres on it started
+8.1e-7 m higher than serially (1.3e-4 apart; 6.9e-12 since).
 """
 import os
 import re
@@ -60,6 +65,7 @@ KE_TOL = {'down the middle': 1e-8, 'by the particles': 1e-8}
 COLUMN_N = 10000        # about; the lattice makes 9826
 COLUMN_STEPS = 2000     # DEM steps: 100 fluid steps of 20
 COLUMN_TOL = 1e-7       # 145 times the carried histories' 6.9e-10
+FIRST_STEP_TOL = 1e-9   # the log's ten digits; 1.3e-4 with the pre-move
 CELLS = (6, 16, 6)              # system/blockMeshDict: 24 x 64 x 24 mm
 BOX = (0.024, 0.064, 0.024)     # [m]
 
@@ -87,16 +93,19 @@ def column(ranks):
     return V.run_parallel(path, np=ranks)
 
 
-def crossing_bed():
-    """The 1e4 bed on 2 ranks, its cut through a plane of centres, with
-    the list checked at every sub-step; its solver log."""
-    path = os.path.join(V.BUILD, 'parallel-bed-np2')
+def crossing_bed(ranks):
+    """The 1e4 bed on RANKS ranks, on 2 its cut through a plane of centres
+    and the list checked at every sub-step; its solver log."""
+    path = os.path.join(V.BUILD, 'parallel-bed-np%d' % ranks)
     if os.path.exists(path):
         shutil.rmtree(path)
     # bedBenchmark's 1e4 bed at its defaults (200 DEM steps, 20 a fluid
     # step, cells of 4 diameters); 4 cells along x, so the cut falls at
     # mid-box, on the middle of its 23 lattice planes
-    B.foam_case(path, 'bed', 10000, 200, 'fast', 2, 'x', 20, 4, divisor=2)
+    B.foam_case(path, 'bed', 10000, 200, 'fast', ranks, 'x', 20, 4,
+                divisor=2)
+    if ranks == 1:
+        return V.run_commands(path, [['blockMesh'], ['sandShotFoam']])
     cloud = os.path.join(path, 'constant', 'sandCloudProperties')
     text = open(cloud).read()
     open(cloud, 'w').write(text.replace(
@@ -158,13 +167,18 @@ def main():
             V.check('largest relative difference of %s kinetic energy'
                     % name, worst, 0, abs_tol=COLUMN_TOL)
 
-        log = crossing_bed()
+        log = crossing_bed(2)
         V.header('Bed cut through a plane of centres, 2 ranks: the list '
                  'kept through the crossings, checked')
         steps = re.findall(r'greenSandFast: \d+ sub-steps', log)
         V.check('steps run, every sub-step checked', len(steps), 10, 0)
         V.bound('steps whose list was renumbered',
                 len(re.findall(r'renumbered', log)), lower=1)
+        first = log_series(crossing_bed(1))[0]['ke']
+        V.check('linear kinetic energy after the first fluid step, '
+                'against the serial run (relative)',
+                abs(log_series(log)[0]['ke'] - first)/first, 0,
+                abs_tol=FIRST_STEP_TOL)
     V.finish()
 
 
