@@ -77,6 +77,9 @@ CASES = {
         # height minus the final one), which cohesion holds up
         ('heightPouring', PILE, ('window', 2, 0.5, 0.65), 'm'),
         ('settlingDrop', PILE, ('drop', 2, 0.5, 0.65), 'm'),
+        # the settled pile's shoulder (the profile at flankRadius, 0.7 of
+        # the base radius), which cohesion holds up
+        ('flankHeight', PILE, ('last', 5), 'm'),
     ],
     'ringShear': [
         ('tau250', LOCUS, ('line', 0, 4), 'Pa'),

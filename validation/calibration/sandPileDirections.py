@@ -15,7 +15,11 @@ pours, twice), while the fitted angle of repose of so small a pile
 scatters by about 3 degrees (the flank spans four or five rings), so the
 angle is printed, not asserted. Each change must exceed 1.5 mm, about
 1.6 standard deviations of the difference of two pours; measured: see
-run/calibration/README.md.
+run/calibration/README.md. And cohesion holds the settled pile's
+shoulder up: the flank height at flankRadius (pileProfile's last column,
+0.7 of the base radius) must rise by more than FLANK_GAIN from W 0 to
+0.2 (the sweep, eight pours a value: +2.7 mm from W 0 to 0.1, a pour's
+scatter 0.6 mm); mu_r,p-p's change of it is printed.
 """
 import os
 
@@ -31,6 +35,8 @@ DIRECTIONS = [
     ('cohesion W [J/m^2]', 'particleParticle/cohesionEnergy', 0.0, 0.2,
      1.5e-3),
 ]
+FLANK = 5                # pileProfile.dat's flank height column
+FLANK_GAIN = 1.5e-3      # [m], as the height's
 
 
 def main():
@@ -51,6 +57,15 @@ def main():
               % (what, low, high, 1000*lo[2], 1000*hi[2], 1000*lo[3],
                  1000*hi[3], lo[4], hi[4]))
         V.bound('%s: height gain [m]' % what, hi[2] - lo[2], lower=gain)
+
+    V.header('The settled shoulder: flank height gain [m]')
+    for k, (what, entry, low, high, gain) in enumerate(DIRECTIONS):
+        lo, hi = shape[folders[2*k]], shape[folders[2*k + 1]]
+        print('%s %g -> %g: flank height %.2f -> %.2f mm'
+              % (what, low, high, 1000*lo[FLANK], 1000*hi[FLANK]))
+        if entry.endswith('cohesionEnergy'):
+            V.bound('%s: flank height gain [m]' % what,
+                    hi[FLANK] - lo[FLANK], lower=FLANK_GAIN)
     V.finish()
 
 

@@ -50,6 +50,20 @@ void Foam::PileProfile<CloudType>::checkCoeffs() const
     {
         bad("runOut", "must be a mass fraction between 0 and 1 (exclusive)");
     }
+    const scalar firstRing = 0.5*binWidth_, lastRing = radius_ - 0.5*binWidth_;
+    if
+    (
+        dict.found("flankRadius")
+     && !(flankRadius_ >= firstRing && flankRadius_ <= lastRing)
+    )
+    {
+        bad
+        (
+            "flankRadius",
+            "must lie between the first and the last ring centre ("
+          + Foam::name(firstRing) + " to " + Foam::name(lastRing) + " m)"
+        );
+    }
 }
 
 
@@ -229,6 +243,20 @@ Foam::PileProfile<CloudType>::shape
 
 
 template<class CloudType>
+Foam::scalar Foam::PileProfile<CloudType>::flankHeight
+(
+    const scalarList& h
+) const
+{
+    // Ring k's centre is at (k + 1/2) binWidth
+    const scalar at = flankRadius_/binWidth_ - 0.5;
+    const label k = min(max(label(std::floor(at)), 0), h.size() - 2);
+    const scalar f = at - k;
+    return (1 - f)*h[k] + f*h[k + 1];
+}
+
+
+template<class CloudType>
 void Foam::PileProfile<CloudType>::openFile()
 {
     if (!Pstream::master() || filePtr_.valid())
@@ -259,6 +287,10 @@ void Foam::PileProfile<CloudType>::openFile()
     if (runOut_ > 0)
     {
         os  << " runOut" << 100*runOut_ << "_m";
+    }
+    if (flankRadius_ > 0)
+    {
+        os  << " flankHeight_m";
     }
     os  << nl;
 }
@@ -324,6 +356,10 @@ Foam::PileProfile<CloudType>::PileProfile
     ),
     initialHeight_(this->template getModelProperty<scalar>("initialHeight", -1)),
     runOut_(this->coeffDict().template getOrDefault<scalar>("runOut", -1)),
+    flankRadius_
+    (
+        this->coeffDict().template getOrDefault<scalar>("flankRadius", -1)
+    ),
     filePtr_()
 {
     checkCoeffs();
@@ -346,6 +382,7 @@ Foam::PileProfile<CloudType>::PileProfile(const PileProfile<CloudType>& pp)
     slumpFrom_(pp.slumpFrom_),
     initialHeight_(pp.initialHeight_),
     runOut_(pp.runOut_),
+    flankRadius_(pp.flankRadius_),
     filePtr_()
 {}
 
@@ -373,6 +410,7 @@ void Foam::PileProfile<CloudType>::postEvolve()
         const scalarList h(profile(nParticles, dMax));
         const pileShape s(shape(h, nParticles, dMax));
         const scalar runOut = runOut_ > 0 ? runOutRadius() : 0;
+        const scalar flank = flankRadius_ > 0 ? flankHeight(h) : 0;
 
         if (slumpStarts)
         {
@@ -395,6 +433,11 @@ void Foam::PileProfile<CloudType>::postEvolve()
             Info<< ", run-out (" << 100*runOut_ << " % of the mass) = "
                 << runOut << " m";
         }
+        if (flankRadius_ > 0)
+        {
+            Info<< ", flank height at " << flankRadius_ << " m = " << flank
+                << " m";
+        }
         Info<< endl;
 
         if (Pstream::master())
@@ -411,6 +454,10 @@ void Foam::PileProfile<CloudType>::postEvolve()
             if (runOut_ > 0)
             {
                 os  << ' ' << runOut;
+            }
+            if (flankRadius_ > 0)
+            {
+                os  << ' ' << flank;
             }
             os  << nl;
             os.flush();

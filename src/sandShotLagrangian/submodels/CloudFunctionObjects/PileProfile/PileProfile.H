@@ -42,6 +42,10 @@ Description
     it alone, so the 95 % run-out answers to mu_r,p-w and hardly to the
     sand's own coefficients (run/calibration/README.md), where the spread,
     the heap's edge, answers to all of them.
+    With flankRadius r_f, each line ends with the flank height h(r_f),
+    linear between the ring centres either side: the pile's shoulder,
+    which cohesion holds up once the pour stops (the calibration pile's
+    cohesion observable, run/calibration/README.md).
 
     Every interval steps it writes one line to
 
@@ -49,7 +53,7 @@ Description
 
     (time, particles within radius, height, base radius [m], angle [deg],
     then slump and spread [m] with slumpFrom, then the run-out [m] with
-    runOut)
+    runOut, then the flank height [m] with flankRadius)
     and prints it as a line starting with `pileProfile:`; the last such line
     of a run is its summary. At write times it writes the profile,
     <name>/<time>/profile.dat (r of the ring centre, h [m]).
@@ -71,6 +75,7 @@ Usage
             interval    100;            // optional: steps between lines
             slumpFrom   0.3;            // optional: mould lifted at [s]
             runOut      0.95;           // optional: mass fraction within
+            flankRadius 0.03;           // optional: flank height at [m]
         }
     }
     \endverbatim
@@ -148,6 +153,9 @@ private:
         //- Run-out: the mass fraction whose radius is written (<0: none)
         scalar runOut_;
 
+        //- The radius whose profile height is written [m] (<0: none)
+        scalar flankRadius_;
+
         //- Output file (master only)
         autoPtr<OFstream> filePtr_;
 
@@ -172,6 +180,10 @@ private:
         //- The radius within which the fraction runOut_ of the mass of
         //  the counted particles lies [m], over all processors
         scalar runOutRadius() const;
+
+        //- The profile's height at flankRadius_, linear between the ring
+        //  centres either side [m]
+        scalar flankHeight(const scalarList& h) const;
 
         //- Open the file and write its header
         void openFile();
