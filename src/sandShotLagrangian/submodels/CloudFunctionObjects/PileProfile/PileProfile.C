@@ -248,6 +248,10 @@ Foam::scalar Foam::PileProfile<CloudType>::flankHeight
     const scalarList& h
 ) const
 {
+    if (h.size() < 2)
+    {
+        return h.empty() ? 0 : h[0];
+    }
     // Ring k's centre is at (k + 1/2) binWidth
     const scalar at = flankRadius_/binWidth_ - 0.5;
     const label k = min(max(label(std::floor(at)), 0), h.size() - 2);
