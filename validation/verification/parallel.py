@@ -41,12 +41,18 @@ engine keeps its list through each such renumbering (renumberRows), its
 search of all pairs (checkNeighbourList) checking at every sub-step that
 every touching pair is listed, once. A renumbering that took the pair of
 two spheres crossing each other's way from the last list as well as from
-the search listed it twice (found by this check, 2026-12-23). Its
-linear kinetic energy after the first fluid step must match the serial
-run's to FIRST_STEP_TOL: before bffa44c OpenFOAM's injection tracked each
-new sphere over the first step before the engine did, and in parallel
-that move stopped at the processor face, so the spheres on it started
-8.1e-7 m higher than serially (1.3e-4 apart; 6.9e-12 since).
+the search listed it twice (found by this check, 2026-12-23). Run again
+with the rolling spring, serially and on 2 ranks, its linear and
+rotational kinetic energy of every step must match to FACE_TOL
+(measured: 1e-14 and 9.5e-11).
+Before bffa44c OpenFOAM's injection tracked each new sphere over the
+first step before the engine did, and in parallel that move stopped at
+the processor face, so the spheres on it started 8.1e-7 m higher than
+serially (1.3e-4 apart after the first step). The constant torque is not
+used here: in a resting lattice the relative spins are round-off, the
+torque's sign follows them, and the other order of the sums on 2 ranks
+gave 1.0e-6 by the second step and 3.4e-5 by the tenth (friction or the
+rolling resistance alone, or the spring: 1e-14).
 """
 import os
 import re
@@ -65,7 +71,8 @@ KE_TOL = {'down the middle': 1e-8, 'by the particles': 1e-8}
 COLUMN_N = 10000        # about; the lattice makes 9826
 COLUMN_STEPS = 2000     # DEM steps: 100 fluid steps of 20
 COLUMN_TOL = 1e-7       # 145 times the carried histories' 6.9e-10
-FIRST_STEP_TOL = 1e-9   # the log's ten digits; 1.3e-4 with the pre-move
+FACE_TOL = 1e-8         # 100 times the 9.5e-11 measured; 1.3e-4 with the
+                        # injection's pre-move (before bffa44c)
 CELLS = (6, 16, 6)              # system/blockMeshDict: 24 x 64 x 24 mm
 BOX = (0.024, 0.064, 0.024)     # [m]
 
@@ -93,10 +100,12 @@ def column(ranks):
     return V.run_parallel(path, np=ranks)
 
 
-def crossing_bed(ranks):
+def crossing_bed(ranks, spring):
     """The 1e4 bed on RANKS ranks, on 2 its cut through a plane of centres
-    and the list checked at every sub-step; its solver log."""
-    path = os.path.join(V.BUILD, 'parallel-bed-np%d' % ranks)
+    and the list checked at every sub-step; with the rolling spring if
+    SPRING, else the constant torque; its solver log."""
+    path = os.path.join(V.BUILD, 'parallel-bed-np%d%s'
+                        % (ranks, '-spring' if spring else ''))
     if os.path.exists(path):
         shutil.rmtree(path)
     # bedBenchmark's 1e4 bed at its defaults (200 DEM steps, 20 a fluid
@@ -104,9 +113,17 @@ def crossing_bed(ranks):
     # mid-box, on the middle of its 23 lattice planes
     B.foam_case(path, 'bed', 10000, 200, 'fast', ranks, 'x', 20, 4,
                 divisor=2)
+    cloud = os.path.join(path, 'constant', 'sandCloudProperties')
+    if spring:
+        # The lattice rests, its relative spins are round-off, and the
+        # constant torque's sign follows them: another order of the sums
+        # (2 ranks) gives another bed, where the spring gives the same
+        text = open(cloud).read()
+        open(cloud, 'w').write(re.sub(r'rollingResistance \S+;',
+                                      r'\g<0> rollingModel elasticPlastic;',
+                                      text))
     if ranks == 1:
         return V.run_commands(path, [['blockMesh'], ['sandShotFoam']])
-    cloud = os.path.join(path, 'constant', 'sandCloudProperties')
     text = open(cloud).read()
     open(cloud, 'w').write(text.replace(
         'partialRebuild false;',
@@ -167,18 +184,24 @@ def main():
             V.check('largest relative difference of %s kinetic energy'
                     % name, worst, 0, abs_tol=COLUMN_TOL)
 
-        log = crossing_bed(2)
+        log = crossing_bed(2, spring=False)
         V.header('Bed cut through a plane of centres, 2 ranks: the list '
                  'kept through the crossings, checked')
         steps = re.findall(r'greenSandFast: \d+ sub-steps', log)
         V.check('steps run, every sub-step checked', len(steps), 10, 0)
         V.bound('steps whose list was renumbered',
                 len(re.findall(r'renumbered', log)), lower=1)
-        first = log_series(crossing_bed(1))[0]['ke']
-        V.check('linear kinetic energy after the first fluid step, '
-                'against the serial run (relative)',
-                abs(log_series(log)[0]['ke'] - first)/first, 0,
-                abs_tol=FIRST_STEP_TOL)
+        V.header('The same bed with the rolling spring: serial against 2 '
+                 'ranks')
+        s = log_series(crossing_bed(1, spring=True))
+        p = log_series(crossing_bed(2, spring=True))
+        V.check('steps against the serial run', len(p), len(s), 0)
+        for key, name in (('ke', 'linear'), ('rke', 'rotational')):
+            worst = max(abs(a[key] - c[key])/c[key] for a, c in zip(p, s)
+                        if c[key] > 0)
+            V.check('largest relative difference of %s kinetic energy '
+                    'against the serial run' % name, worst, 0,
+                    abs_tol=FACE_TOL)
     V.finish()
 
 
