@@ -77,6 +77,13 @@ CELLS = (6, 16, 6)              # system/blockMeshDict: 24 x 64 x 24 mm
 BOX = (0.024, 0.064, 0.024)     # [m]
 
 
+def largest_difference(runs, serial, key):
+    """The largest relative difference of log_series entry KEY over the
+    steps whose serial value is positive."""
+    return max(abs(a[key] - c[key])/c[key] for a, c in zip(runs, serial)
+               if c[key] > 0)
+
+
 def write_weights(case):
     """0/cellWeight from the case's constant/bedPositions."""
     with open(os.path.join(case, 'constant', 'bedPositions')) as f:
@@ -114,20 +121,19 @@ def crossing_bed(ranks, spring):
     B.foam_case(path, 'bed', 10000, 200, 'fast', ranks, 'x', 20, 4,
                 divisor=2)
     cloud = os.path.join(path, 'constant', 'sandCloudProperties')
+    text = open(cloud).read()
     if spring:
         # The lattice rests, its relative spins are round-off, and the
         # constant torque's sign follows them: another order of the sums
         # (2 ranks) gives another bed, where the spring gives the same
-        text = open(cloud).read()
-        open(cloud, 'w').write(re.sub(r'rollingResistance \S+;',
-                                      r'\g<0> rollingModel elasticPlastic;',
-                                      text))
+        text = re.sub(r'rollingResistance \S+;',
+                      r'\g<0> rollingModel elasticPlastic;', text)
+    if ranks > 1:
+        text = text.replace('partialRebuild false;',
+                            'partialRebuild false; checkNeighbourList true;')
+    open(cloud, 'w').write(text)
     if ranks == 1:
         return V.run_commands(path, [['blockMesh'], ['sandShotFoam']])
-    text = open(cloud).read()
-    open(cloud, 'w').write(text.replace(
-        'partialRebuild false;',
-        'partialRebuild false; checkNeighbourList true;'))
     return V.run_parallel(path)
 
 
@@ -160,8 +166,7 @@ def main():
         V.check('particles at the end', runs[-1]['n'], s[-1]['n'], 0)
         worst_m = max(abs(a['mass'] - c['mass'])/c['mass']
                       for a, c in zip(runs, s))
-        worst_k = max(abs(a['ke'] - c['ke'])/c['ke'] for a, c in zip(runs, s)
-                      if c['ke'] > 0)
+        worst_k = largest_difference(runs, s, 'ke')
         V.check('largest relative difference of the mass', worst_m, 0,
                 abs_tol=1e-8)
         V.check('largest relative difference of kinetic energy', worst_k, 0,
@@ -179,8 +184,7 @@ def main():
         V.bound('pair histories taken from another processor', carried,
                 lower=1)
         for key, name in (('ke', 'linear'), ('rke', 'rotational')):
-            worst = max(abs(a[key] - c[key])/c[key] for a, c in zip(p, s)
-                        if c[key] > 0)
+            worst = largest_difference(p, s, key)
             V.check('largest relative difference of %s kinetic energy'
                     % name, worst, 0, abs_tol=COLUMN_TOL)
 
@@ -197,8 +201,7 @@ def main():
         p = log_series(crossing_bed(2, spring=True))
         V.check('steps against the serial run', len(p), len(s), 0)
         for key, name in (('ke', 'linear'), ('rke', 'rotational')):
-            worst = max(abs(a[key] - c[key])/c[key] for a, c in zip(p, s)
-                        if c[key] > 0)
+            worst = largest_difference(p, s, key)
             V.check('largest relative difference of %s kinetic energy '
                     'against the serial run' % name, worst, 0,
                     abs_tol=FACE_TOL)
