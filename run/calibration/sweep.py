@@ -80,6 +80,9 @@ CASES = {
         # the settled pile's shoulder (the profile at flankRadius, 0.7 of
         # the base radius), which cohesion holds up
         ('flankHeight', PILE, ('last', 5), 'm'),
+        # the upper cone's angle (the chord of the settled profile between
+        # upperSlope's radii), which rolling resistance sets
+        ('upperSlope', PILE, ('last', 6), 'deg'),
     ],
     'ringShear': [
         ('tau250', LOCUS, ('line', 0, 4), 'Pa'),

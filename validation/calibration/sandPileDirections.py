@@ -19,7 +19,12 @@ run/calibration/README.md. And cohesion holds the settled pile's
 shoulder up: the flank height at flankRadius (pileProfile's last column,
 0.7 of the base radius) must rise by more than FLANK_GAIN from W 0 to
 0.2 (the sweep, eight pours a value: +2.7 mm from W 0 to 0.1, a pour's
-scatter 0.6 mm); mu_r,p-p's change of it is printed.
+scatter 0.6 mm); mu_r,p-p's change of it is printed. And rolling
+resistance steepens the upper cone: the upper slope (the chord of the
+profile between upperSlope's radii, the column after the flank) must rise
+by more than SLOPE_GAIN from mu_r,p-p 0.1 to 0.5 (the sweep, eight pours a
+value: +15.0 deg, a pour's scatter 3.0 deg); W's change of it
+is printed.
 """
 import os
 
@@ -37,6 +42,9 @@ DIRECTIONS = [
 ]
 FLANK = 5                # pileProfile.dat's flank height column
 FLANK_GAIN = 1.5e-3      # [m], as the height's
+SLOPE = 6                # its upper slope column
+SLOPE_GAIN = 5.0         # [deg], about a standard deviation of the
+                         # difference of two pours (5.4 deg)
 
 
 def main():
@@ -66,6 +74,15 @@ def main():
         if entry.endswith('cohesionEnergy'):
             V.bound('%s: flank height gain [m]' % what,
                     hi[FLANK] - lo[FLANK], lower=FLANK_GAIN)
+
+    V.header('The upper cone: upper slope gain [deg]')
+    for k, (what, entry, low, high, gain) in enumerate(DIRECTIONS):
+        lo, hi = shape[folders[2*k]], shape[folders[2*k + 1]]
+        print('%s %g -> %g: upper slope %.2f -> %.2f deg'
+              % (what, low, high, lo[SLOPE], hi[SLOPE]))
+        if entry.endswith('rollingResistance'):
+            V.bound('%s: upper slope gain [deg]' % what,
+                    hi[SLOPE] - lo[SLOPE], lower=SLOPE_GAIN)
     V.finish()
 
 

@@ -18,7 +18,8 @@ On the normalImpact case:
 - an unsafe collision sub-step (above 0.2 Rayleigh times) stops the run
   with a message giving both numbers; restarted from a written time with
   that step, the run stops and the written time is intact and readable;
-- a pileProfile whose flankRadius lies beyond its rings stops naming it;
+- a pileProfile whose flankRadius lies beyond its rings, or whose
+  upperSlope radii are reversed, stops naming the entry;
 - a wall given by formula (analyticWalls) with an unknown shape, a negative
   radius, a servo on a cylinder, a servo without its speed limit or a
   rotation that would move its surface stops the run naming the entry.
@@ -101,6 +102,11 @@ def main():
                         '{ type pileProfile; axis (0 0 0); radius 0.02; '
                         'binWidth 0.004; flankRadius 0.05; }'),
                  ['flankRadius', where, 'ring centre'])
+    expect_error('pile upper slope reversed',
+                 setter('cloudFunctions/pile',
+                        '{ type pileProfile; axis (0 0 0); radius 0.02; '
+                        'binWidth 0.004; upperSlope (0.014 0.006); }'),
+                 ['upperSlope', where, 'r1 < r2'])
     expect_error('unknown rolling model',
                  lambda case: V.foam_dictionary(case, V.CLOUD,
                                                 V.PAIR + 'rollingModel',

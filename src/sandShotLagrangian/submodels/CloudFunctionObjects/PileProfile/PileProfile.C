@@ -64,6 +64,23 @@ void Foam::PileProfile<CloudType>::checkCoeffs() const
           + Foam::name(firstRing) + " to " + Foam::name(lastRing) + " m)"
         );
     }
+    if
+    (
+        dict.found("upperSlope")
+     && !(
+            upperSlope_.x() >= firstRing && upperSlope_.y() <= lastRing
+         && upperSlope_.x() < upperSlope_.y()
+        )
+    )
+    {
+        bad
+        (
+            "upperSlope",
+            "must be (r1 r2) with r1 < r2, both between the first and the"
+            " last ring centre (" + Foam::name(firstRing) + " to "
+          + Foam::name(lastRing) + " m)"
+        );
+    }
 }
 
 
@@ -243,9 +260,10 @@ Foam::PileProfile<CloudType>::shape
 
 
 template<class CloudType>
-Foam::scalar Foam::PileProfile<CloudType>::flankHeight
+Foam::scalar Foam::PileProfile<CloudType>::heightAt
 (
-    const scalarList& h
+    const scalarList& h,
+    const scalar r
 ) const
 {
     if (h.size() < 2)
@@ -253,10 +271,22 @@ Foam::scalar Foam::PileProfile<CloudType>::flankHeight
         return h.empty() ? 0 : h[0];
     }
     // Ring k's centre is at (k + 1/2) binWidth
-    const scalar at = flankRadius_/binWidth_ - 0.5;
+    const scalar at = r/binWidth_ - 0.5;
     const label k = min(max(label(std::floor(at)), 0), h.size() - 2);
     const scalar f = at - k;
     return (1 - f)*h[k] + f*h[k + 1];
+}
+
+
+template<class CloudType>
+Foam::scalar Foam::PileProfile<CloudType>::upperSlopeAngle
+(
+    const scalarList& h
+) const
+{
+    const scalar rise =
+        heightAt(h, upperSlope_.x()) - heightAt(h, upperSlope_.y());
+    return radToDeg(std::atan2(rise, upperSlope_.y() - upperSlope_.x()));
 }
 
 
@@ -295,6 +325,10 @@ void Foam::PileProfile<CloudType>::openFile()
     if (flankRadius_ > 0)
     {
         os  << " flankHeight_m";
+    }
+    if (upperSlope_.x() >= 0)
+    {
+        os  << " upperSlope_deg";
     }
     os  << nl;
 }
@@ -364,6 +398,14 @@ Foam::PileProfile<CloudType>::PileProfile
     (
         this->coeffDict().template getOrDefault<scalar>("flankRadius", -1)
     ),
+    upperSlope_
+    (
+        this->coeffDict().template getOrDefault<Vector2D<scalar>>
+        (
+            "upperSlope",
+            Vector2D<scalar>(-1, -1)
+        )
+    ),
     filePtr_()
 {
     checkCoeffs();
@@ -387,6 +429,7 @@ Foam::PileProfile<CloudType>::PileProfile(const PileProfile<CloudType>& pp)
     initialHeight_(pp.initialHeight_),
     runOut_(pp.runOut_),
     flankRadius_(pp.flankRadius_),
+    upperSlope_(pp.upperSlope_),
     filePtr_()
 {}
 
@@ -414,7 +457,9 @@ void Foam::PileProfile<CloudType>::postEvolve()
         const scalarList h(profile(nParticles, dMax));
         const pileShape s(shape(h, nParticles, dMax));
         const scalar runOut = runOut_ > 0 ? runOutRadius() : 0;
-        const scalar flank = flankRadius_ > 0 ? flankHeight(h) : 0;
+        const scalar flank = flankRadius_ > 0 ? heightAt(h, flankRadius_) : 0;
+        const bool hasUpperSlope = upperSlope_.x() >= 0;
+        const scalar upperSlope = hasUpperSlope ? upperSlopeAngle(h) : 0;
 
         if (slumpStarts)
         {
@@ -442,6 +487,11 @@ void Foam::PileProfile<CloudType>::postEvolve()
             Info<< ", flank height at " << flankRadius_ << " m = " << flank
                 << " m";
         }
+        if (hasUpperSlope)
+        {
+            Info<< ", upper slope (" << upperSlope_.x() << " to "
+                << upperSlope_.y() << " m) = " << upperSlope << " deg";
+        }
         Info<< endl;
 
         if (Pstream::master())
@@ -462,6 +512,10 @@ void Foam::PileProfile<CloudType>::postEvolve()
             if (flankRadius_ > 0)
             {
                 os  << ' ' << flank;
+            }
+            if (hasUpperSlope)
+            {
+                os  << ' ' << upperSlope;
             }
             os  << nl;
             os.flush();

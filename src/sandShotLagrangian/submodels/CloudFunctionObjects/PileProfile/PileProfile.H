@@ -46,6 +46,12 @@ Description
     linear between the ring centres either side: the pile's shoulder,
     which cohesion holds up once the pour stops (the calibration pile's
     cohesion observable, run/calibration/README.md).
+    With upperSlope (r_1 r_2), each line ends with the upper slope, the
+    angle [deg] of the chord of the profile from r_1 to r_2 (each height
+    linear between the ring centres either side): the upper cone, which
+    the flowing layer leaves at the angle rolling resistance holds while
+    the apex and the shoulder rise with cohesion alike (the calibration
+    pile's mu_r,p-p observable, run/calibration/README.md).
 
     Every interval steps it writes one line to
 
@@ -53,7 +59,8 @@ Description
 
     (time, particles within radius, height, base radius [m], angle [deg],
     then slump and spread [m] with slumpFrom, then the run-out [m] with
-    runOut, then the flank height [m] with flankRadius)
+    runOut, then the flank height [m] with flankRadius, then the upper
+    slope [deg] with upperSlope)
     and prints it as a line starting with `pileProfile:`; the last such line
     of a run is its summary. At write times it writes the profile,
     <name>/<time>/profile.dat (r of the ring centre, h [m]).
@@ -76,6 +83,7 @@ Usage
             slumpFrom   0.3;            // optional: mould lifted at [s]
             runOut      0.95;           // optional: mass fraction within
             flankRadius 0.03;           // optional: flank height at [m]
+            upperSlope  (0.006 0.022);  // optional: chord's radii [m]
         }
     }
     \endverbatim
@@ -156,6 +164,9 @@ private:
         //- The radius whose profile height is written [m] (<0: none)
         scalar flankRadius_;
 
+        //- The radii of the upper slope's chord [m] (x < 0: none)
+        Vector2D<scalar> upperSlope_;
+
         //- Output file (master only)
         autoPtr<OFstream> filePtr_;
 
@@ -181,9 +192,13 @@ private:
         //  the counted particles lies [m], over all processors
         scalar runOutRadius() const;
 
-        //- The profile's height at flankRadius_, linear between the ring
+        //- The profile's height at radius r, linear between the ring
         //  centres either side [m]
-        scalar flankHeight(const scalarList& h) const;
+        scalar heightAt(const scalarList& h, const scalar r) const;
+
+        //- The angle of the profile's chord between upperSlope_'s radii
+        //  [deg]
+        scalar upperSlopeAngle(const scalarList& h) const;
 
         //- Open the file and write its header
         void openFile();
