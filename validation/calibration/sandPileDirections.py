@@ -16,7 +16,7 @@ scatters by about 3 degrees (the flank spans four or five rings), so the
 angle is printed, not asserted. Each change must exceed 1.5 mm, about
 1.6 standard deviations of the difference of two pours; measured: see
 run/calibration/README.md. And cohesion holds the settled pile's
-shoulder up: the flank height at flankRadius (pileProfile's last column,
+shoulder up: the flank height at flankRadius (pileProfile's column 5,
 0.7 of the base radius) must rise by more than FLANK_GAIN from W 0 to
 0.2 (the sweep, eight pours a value: +2.7 mm from W 0 to 0.1, a pour's
 scatter 0.6 mm); mu_r,p-p's change of it is printed. And rolling
