@@ -34,7 +34,7 @@ Description
     mould starts to lift), the height at that time is the initial height,
     and each line also gives the slump (initial height - height) and the
     spread diameter (2 base radius).
-    With runOut f, each line ends with the run-out radius: the distance
+    With runOut f, each line also gives the run-out radius: the distance
     from the axis within which the fraction f of the sand's mass lies
     (from a histogram of binWidth/20 bins, linear within a bin; beyond
     radius: radius). The slump test's clusters that roll out of the
@@ -42,11 +42,11 @@ Description
     it alone, so the 95 % run-out answers to mu_r,p-w and hardly to the
     sand's own coefficients (run/calibration/README.md), where the spread,
     the heap's edge, answers to all of them.
-    With flankRadius r_f, each line ends with the flank height h(r_f),
+    With flankRadius r_f, each line also gives the flank height h(r_f),
     linear between the ring centres either side: the pile's shoulder,
     which cohesion holds up once the pour stops (the calibration pile's
     cohesion observable, run/calibration/README.md).
-    With upperSlope (r_1 r_2), each line ends with the upper slope, the
+    With upperSlope (r_1 r_2), each line also gives the upper slope, the
     angle [deg] of the chord of the profile from r_1 to r_2 (each height
     linear between the ring centres either side): the upper cone, which
     the flowing layer leaves at the angle rolling resistance holds while
