@@ -45,6 +45,14 @@ FLANK_GAIN = 1.5e-3      # [m], as the height's
 SLOPE = 6                # its upper slope column
 SLOPE_GAIN = 5.0         # [deg], about a standard deviation of the
                          # difference of two pours (5.4 deg)
+# The profile's gains: (header, observable, column, its unit in the file,
+# the unit printed and its scale, the entry whose gain is bounded, bound)
+PROFILE_GAINS = [
+    ('The settled shoulder: flank height gain [m]', 'flank height', FLANK,
+     'm', 'mm', 1000, 'cohesionEnergy', FLANK_GAIN),
+    ('The upper cone: upper slope gain [deg]', 'upper slope', SLOPE,
+     'deg', 'deg', 1, 'rollingResistance', SLOPE_GAIN),
+]
 
 
 def main():
@@ -66,23 +74,16 @@ def main():
                  1000*hi[3], lo[4], hi[4]))
         V.bound('%s: height gain [m]' % what, hi[2] - lo[2], lower=gain)
 
-    V.header('The settled shoulder: flank height gain [m]')
-    for k, (what, entry, low, high, gain) in enumerate(DIRECTIONS):
-        lo, hi = shape[folders[2*k]], shape[folders[2*k + 1]]
-        print('%s %g -> %g: flank height %.2f -> %.2f mm'
-              % (what, low, high, 1000*lo[FLANK], 1000*hi[FLANK]))
-        if entry.endswith('cohesionEnergy'):
-            V.bound('%s: flank height gain [m]' % what,
-                    hi[FLANK] - lo[FLANK], lower=FLANK_GAIN)
-
-    V.header('The upper cone: upper slope gain [deg]')
-    for k, (what, entry, low, high, gain) in enumerate(DIRECTIONS):
-        lo, hi = shape[folders[2*k]], shape[folders[2*k + 1]]
-        print('%s %g -> %g: upper slope %.2f -> %.2f deg'
-              % (what, low, high, lo[SLOPE], hi[SLOPE]))
-        if entry.endswith('rollingResistance'):
-            V.bound('%s: upper slope gain [deg]' % what,
-                    hi[SLOPE] - lo[SLOPE], lower=SLOPE_GAIN)
+    for title, name, col, unit, shown, scale, bounded, bound in PROFILE_GAINS:
+        V.header(title)
+        for k, (what, entry, low, high, _) in enumerate(DIRECTIONS):
+            lo, hi = shape[folders[2*k]], shape[folders[2*k + 1]]
+            print('%s %g -> %g: %s %.2f -> %.2f %s'
+                  % (what, low, high, name, scale*lo[col], scale*hi[col],
+                     shown))
+            if entry.endswith(bounded):
+                V.bound('%s: %s gain [%s]' % (what, name, unit),
+                        hi[col] - lo[col], lower=bound)
     V.finish()
 
 

@@ -84,6 +84,15 @@ def largest_difference(runs, serial, key):
                if c[key] > 0)
 
 
+def check_energies(runs, serial, tol, against=''):
+    """The largest relative differences of the linear and the rotational
+    kinetic energy over the steps, each within TOL of 0."""
+    for key, name in (('ke', 'linear'), ('rke', 'rotational')):
+        V.check('largest relative difference of %s kinetic energy%s'
+                % (name, against), largest_difference(runs, serial, key), 0,
+                abs_tol=tol)
+
+
 def write_weights(case):
     """0/cellWeight from the case's constant/bedPositions."""
     with open(os.path.join(case, 'constant', 'bedPositions')) as f:
@@ -183,10 +192,7 @@ def main():
             r'(\d+) pair histories from another processor', parallel_log))
         V.bound('pair histories taken from another processor', carried,
                 lower=1)
-        for key, name in (('ke', 'linear'), ('rke', 'rotational')):
-            worst = largest_difference(p, s, key)
-            V.check('largest relative difference of %s kinetic energy'
-                    % name, worst, 0, abs_tol=COLUMN_TOL)
+        check_energies(p, s, COLUMN_TOL)
 
         log = crossing_bed(2, spring=False)
         V.header('Bed cut through a plane of centres, 2 ranks: the list '
@@ -200,11 +206,7 @@ def main():
         s = log_series(crossing_bed(1, spring=True))
         p = log_series(crossing_bed(2, spring=True))
         V.check('steps against the serial run', len(p), len(s), 0)
-        for key, name in (('ke', 'linear'), ('rke', 'rotational')):
-            worst = largest_difference(p, s, key)
-            V.check('largest relative difference of %s kinetic energy '
-                    'against the serial run' % name, worst, 0,
-                    abs_tol=FACE_TOL)
+        check_energies(p, s, FACE_TOL, ' against the serial run')
     V.finish()
 
 
