@@ -22,6 +22,9 @@ namespace Foam
     typedef SandShotCloud<basicKinematicCollidingCloud> sandShotCloud;
 }
 
+// The engine's tracking of it: the parcels' move without the force update
+#include "sandShotCloudTracking.H"
+
 #endif
 
 // ************************************************************************* //

@@ -396,13 +396,13 @@ void Foam::GreenSandFast<CloudType>::track
     const scalar deltaT
 )
 {
-    // The air's forces off: they are in the velocity already
-    PtrList<ParticleForce<typename CloudType::kinematicCloudType>> saved;
-    saved.transfer(cloud.forces());
+    // Only to where the arrays have them: the air's forces are in the
+    // velocity already, and each parcel's own velocity is given back after
+    // (PositionTrackingCloud: the move without the force update)
     td.part() = parcelType::trackingData::tpLinearTrack;
+    PositionTrackingCloud<TrackCloudType> tracking(cloud);
     Cloud<parcelType>& base = cloud;
-    base.move(cloud, td, deltaT);
-    cloud.forces().transfer(saved);
+    base.move(tracking, td, deltaT);
 }
 
 

@@ -34,7 +34,8 @@ Description
         touches the walls given by formula (analyticWalls);
       - the parcels are tracked once through the mesh to their new
         positions (patch interactions, vents and processor transfers as
-        before).
+        before), without the force update KinematicParcel::move makes at
+        each face (PositionTrackingCloud).
     On request (partialRebuild true; serial runs without cyclic patches)
     only the moved particles' rows are rebuilt: when a particle has moved
     half the skin (0.4 once some rows were kept), those that have moved a
@@ -99,7 +100,9 @@ SourceFiles
 #include "contactGeometry.H"
 #include "greenSandContactBatch.H"
 #include "collisionHistories.H"
+#include "PositionTrackingCloud.H"
 
+#include <algorithm>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -327,6 +330,21 @@ private:
             std::vector<label> nbrStart_, nbr_;
             std::vector<contactLaw::vec3> history_, rollingHistory_;
 
+            // The list before it, whose buffers the next rebuild fills: a
+            // rebuild that allocated and zeroed its own (1.5 lists' room)
+            // spent a third of its time there, in the page faults of
+            // memory given back after each (the chamber's 2555 rebuilds a
+            // shot; perf, 2026-12-23). The peak is as before: a rebuild
+            // held both lists
+            std::vector<label> spareNbr_;
+            std::vector<contactLaw::vec3> spareHistory_, spareRollingHistory_;
+
+            // renumberRows' pairs before they are sorted into rows, kept
+            // for the same reason
+            std::vector<label> renumberedRow_, renumberedPartner_;
+            std::vector<contactLaw::vec3>
+                renumberedHistory_, renumberedRollingHistory_;
+
             // A pair's constants (effective radius, mass, inertia): one set
             // for all while every particle has the same size and mass (the
             // cases' clusters), else worked out for each touching pair. A
@@ -450,6 +468,26 @@ private:
         (
             const label nPairs,
             std::vector<label>& start,
+            std::vector<label>& nbr,
+            std::vector<contactLaw::vec3>& history,
+            std::vector<contactLaw::vec3>& rollingHistory
+        );
+
+        //- The spare list's buffers for a rebuild, at least size entries
+        //  (their contents stale: each row's histories are zeroed as it is
+        //  listed); the rolling histories only when rolling
+        void takeSpareList
+        (
+            const label size,
+            const bool rolling,
+            std::vector<label>& nbr,
+            std::vector<contactLaw::vec3>& history,
+            std::vector<contactLaw::vec3>& rollingHistory
+        );
+
+        //- The list just replaced, kept for the next rebuild
+        void keepSpareList
+        (
             std::vector<label>& nbr,
             std::vector<contactLaw::vec3>& history,
             std::vector<contactLaw::vec3>& rollingHistory

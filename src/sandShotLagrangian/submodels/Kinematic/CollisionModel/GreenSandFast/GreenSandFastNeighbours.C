@@ -84,12 +84,17 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     binParticles(2*rMax + skin_, grid);
 
     std::vector<label> start(nReal_ + 1, 0);
-    // The histories zeroed once, beside the list (each slot serves one
-    // pair, so a pair with no history carried over keeps its zero)
-    std::vector<label> nbr(nbr_.size() + label(x_.size()) + 9*grid.rowMax);
-    std::vector<contactLaw::vec3> history(nbr.size());
+    std::vector<label> nbr;
+    std::vector<contactLaw::vec3> history, rollingHistory;
     const bool rolling = contactLaw::rollingSpring(pair_.parameters());
-    std::vector<contactLaw::vec3> rollingHistory(rolling ? nbr.size() : 0);
+    takeSpareList
+    (
+        nbr_.size() + label(x_.size()) + 9*grid.rowMax,
+        rolling,
+        nbr,
+        history,
+        rollingHistory
+    );
     label nPairs = 0;
 
     for (label i = 0; i < nReal_; ++i)
@@ -100,8 +105,26 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
             history.resize(nbr.size());
             rollingHistory.resize(rolling ? nbr.size() : 0);
         }
+        const label first = nPairs;
         listCandidates(i, grid, nbr, nPairs);
         start[i + 1] = nPairs;
+
+        // The row's histories zeroed: a pair with none carried over starts
+        // from zero
+        std::fill
+        (
+            history.begin() + first, history.begin() + nPairs,
+            contactLaw::vec3()
+        );
+        if (rolling)
+        {
+            std::fill
+            (
+                rollingHistory.begin() + first,
+                rollingHistory.begin() + nPairs,
+                contactLaw::vec3()
+            );
+        }
 
         crossedHistories_ += carryHistories
         (
@@ -111,6 +134,7 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     }
 
     installList(nPairs, start, nbr, history, rollingHistory);
+    keepSpareList(nbr, history, rollingHistory);
     updatePairConstants();
 
     xBuild_.assign(x_.begin(), x_.begin() + nReal_);
@@ -393,6 +417,42 @@ void Foam::GreenSandFast<CloudType>::installList
     nbr_.swap(nbr);
     history_.swap(history);
     rollingHistory_.swap(rollingHistory);
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::takeSpareList
+(
+    const label size,
+    const bool rolling,
+    std::vector<label>& nbr,
+    std::vector<contactLaw::vec3>& history,
+    std::vector<contactLaw::vec3>& rollingHistory
+)
+{
+    nbr.swap(spareNbr_);
+    history.swap(spareHistory_);
+    rollingHistory.swap(spareRollingHistory_);
+    if (label(nbr.size()) < size)
+    {
+        nbr.resize(size);
+    }
+    history.resize(nbr.size());
+    rollingHistory.resize(rolling ? nbr.size() : 0);
+}
+
+
+template<class CloudType>
+void Foam::GreenSandFast<CloudType>::keepSpareList
+(
+    std::vector<label>& nbr,
+    std::vector<contactLaw::vec3>& history,
+    std::vector<contactLaw::vec3>& rollingHistory
+)
+{
+    spareNbr_.swap(nbr);
+    spareHistory_.swap(history);
+    spareRollingHistory_.swap(rollingHistory);
 }
 
 
@@ -755,8 +815,14 @@ bool Foam::GreenSandFast<CloudType>::renumberRows
     const bool rolling = contactLaw::rollingSpring(pair_.parameters());
     const bool rollingKept =
         rolling && rollingHistory_.size() == history_.size();
-    std::vector<label> rowOf, partner;
-    std::vector<vec3> history, rollingHistory;
+    std::vector<label>& rowOf = renumberedRow_;
+    std::vector<label>& partner = renumberedPartner_;
+    std::vector<vec3>& history = renumberedHistory_;
+    std::vector<vec3>& rollingHistory = renumberedRollingHistory_;
+    rowOf.clear();
+    partner.clear();
+    history.clear();
+    rollingHistory.clear();
     rowOf.reserve(nbr_.size());
     partner.reserve(nbr_.size());
     history.reserve(nbr_.size());
@@ -839,9 +905,9 @@ bool Foam::GreenSandFast<CloudType>::renumberRows
     std::vector<label> start, place;
     sortByRow(rowOf, n, start, place);
     const label nPairs = start[n];
-    std::vector<label> nbr(nPairs);
-    std::vector<vec3> sortedHistory(nPairs);
-    std::vector<vec3> sortedRolling(rolling ? nPairs : 0);
+    std::vector<label> nbr;
+    std::vector<vec3> sortedHistory, sortedRolling;
+    takeSpareList(nPairs, rolling, nbr, sortedHistory, sortedRolling);
     for (size_t p = 0; p < rowOf.size(); ++p)
     {
         nbr[place[p]] = partner[p];
@@ -852,6 +918,7 @@ bool Foam::GreenSandFast<CloudType>::renumberRows
         }
     }
     installList(nPairs, start, nbr, sortedHistory, sortedRolling);
+    keepSpareList(nbr, sortedHistory, sortedRolling);
     updatePairConstants();
 
     xBuild_.swap(build);

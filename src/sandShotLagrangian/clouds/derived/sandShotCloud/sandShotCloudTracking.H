@@ -1,0 +1,105 @@
+/*---------------------------------------------------------------------------*\
+    sandShotFoam: green-sand DEM coupled to air for the DISAMATIC sand shot
+    License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
+-------------------------------------------------------------------------------
+Description
+    The parcels' move for the fast engine's one tracking a fluid step
+    (PositionTrackingCloud of the solver's cloud): OpenFOAM v1912's
+    KinematicParcel::move without its calc block.
+
+    An explicit specialisation of KinematicParcel<particle>::move for that
+    cloud type: Cloud::move and CollidingParcel::move are OpenFOAM's, and
+    only this tracking, which GreenSandFast::track alone asks for, leaves
+    out the cell values, dispersion and force integration at each face
+    (6-7 % of a chamber shot's and of the flowing column's samples, perf,
+    2026-12-23). Each segment is the same: the Courant-limited fraction,
+    trackToFace, the age, the cloud function objects' postFace and
+    postMove, and hitFace with the cloud itself, so that patches, walls
+    and processor faces act as before. With no forces the skipped calc
+    left the velocity as it was (Euler: U + 0), so the positions are those
+    of the generic move to the bit.
+
+    Included by sandShotCloud.H, before any use instantiates the move.
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef sandShotCloudTracking_H
+#define sandShotCloudTracking_H
+
+#include "PositionTrackingCloud.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+
+template<>
+template<>
+inline bool KinematicParcel<particle>::move
+(
+    PositionTrackingCloud<sandShotCloud>& tracking,
+    trackingData& td,
+    const scalar trackTime
+)
+{
+    typedef sandShotCloud::parcelType parcelType;
+
+    sandShotCloud& cloud = tracking.cloud();
+    parcelType& p = static_cast<parcelType&>(*this);
+    parcelType::trackingData& ttd =
+        static_cast<parcelType::trackingData&>(td);
+
+    ttd.switchProcessor = false;
+    ttd.keepParticle = true;
+
+    const scalarField& cellLengthScale = cloud.cellLengthScale();
+    const scalar maxCo = cloud.solution().maxCo();
+
+    while (ttd.keepParticle && !ttd.switchProcessor && p.stepFraction() < 1)
+    {
+        const point start = p.position();
+        const scalar sfrac = p.stepFraction();
+
+        // The step's displacement, and the fraction of it this segment
+        // tracks (within maxCo of the step and of the cell's length)
+        const vector s = trackTime*U_;
+        const scalar l = cellLengthScale[p.cell()];
+        const vector d = p.deviationFromMeshCentre();
+        scalar f = 1 - p.stepFraction();
+        f = min(f, maxCo);
+        f = min(f, maxCo*l/max(SMALL*l, mag(s)));
+
+        if (p.active())
+        {
+            p.trackToFace(f*s - d, f);
+        }
+        else
+        {
+            // Stuck to a wall: it stays, its time goes on
+            p.stepFraction() += f;
+        }
+
+        const scalar dt = (p.stepFraction() - sfrac)*trackTime;
+        p.age() += dt;
+
+        if (p.active() && p.onFace())
+        {
+            cloud.functions().postFace(p, ttd.keepParticle);
+        }
+
+        cloud.functions().postMove(p, dt, start, ttd.keepParticle);
+
+        if (p.active() && p.onFace() && ttd.keepParticle)
+        {
+            p.hitFace(s, cloud, ttd);
+        }
+    }
+
+    return ttd.keepParticle;
+}
+
+} // End namespace Foam
+
+#endif
+
+// ************************************************************************* //
