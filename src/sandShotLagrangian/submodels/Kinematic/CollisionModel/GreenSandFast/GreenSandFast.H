@@ -334,8 +334,9 @@ private:
             // rebuild that allocated and zeroed its own (1.5 lists' room)
             // spent a third of its time there, in the page faults of
             // memory given back after each (the chamber's 2555 rebuilds a
-            // shot; perf, 2026-12-23). The peak is as before: a rebuild
-            // held both lists
+            // shot; perf, 2026-12-23). A rebuild held both lists before
+            // too; kept, they add their unused room (the 1e5 column's
+            // private peak 134 -> 140 MB)
             std::vector<label> spareNbr_;
             std::vector<contactLaw::vec3> spareHistory_, spareRollingHistory_;
 
