@@ -8,7 +8,8 @@ Class
 Description
     The cloud as the fast engine's one tracking a fluid step sees it: a
     reference to the cloud, whose type selects a tracking that only moves
-    the parcels to where the engine has put them.
+    the parcels to where the engine has put them, and where each parcel
+    starts the step.
 
     Cloud::move hands its cloud argument's type down to each parcel's move.
     KinematicParcel::move calls the parcel's calc at every face it meets
@@ -20,10 +21,23 @@ Description
     cloud) tracks to the same faces in the same order: the same positions,
     patch hits, processor transfers and function-object calls, to the bit.
 
+    The start of a parcel's first segment (the cloud function objects'
+    postMove takes it) is the position the engine gathered it at, the
+    same bits as the parcel's own position: Cloud::move walks the parcels
+    in the order they were gathered, so a cursor finds each one; any
+    other (a later segment, an arrival from another processor) works its
+    position out from the mesh, as KinematicParcel::move does.
+
 \*---------------------------------------------------------------------------*/
 
 #ifndef PositionTrackingCloud_H
 #define PositionTrackingCloud_H
+
+#include "point.H"
+#include "contactVector.H"
+
+#include <algorithm>
+#include <vector>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -33,20 +47,39 @@ namespace Foam
 template<class CloudType>
 class PositionTrackingCloud
 {
-    //- The cloud tracked
-    CloudType& cloud_;
-
-
 public:
 
     typedef typename CloudType::parcelType parcelType;
 
 
+private:
+
+    //- The cloud tracked
+    CloudType& cloud_;
+
+    //- The parcels in the order gathered, and where each starts the step
+    const std::vector<parcelType*>& order_;
+    const std::vector<contactLaw::vec3>& start_;
+
+    //- The next of them the walk is expected to reach
+    size_t next_;
+
+
+public:
+
     // Constructors
 
-        explicit PositionTrackingCloud(CloudType& cloud)
+        PositionTrackingCloud
+        (
+            CloudType& cloud,
+            const std::vector<parcelType*>& order,
+            const std::vector<contactLaw::vec3>& start
+        )
         :
-            cloud_(cloud)
+            cloud_(cloud),
+            order_(order),
+            start_(start),
+            next_(0)
         {}
 
 
@@ -55,6 +88,40 @@ public:
         CloudType& cloud()
         {
             return cloud_;
+        }
+
+        //- Where the parcel's segment starts: its position
+        point segmentStart(const parcelType& p)
+        {
+            if (p.stepFraction() == 0)
+            {
+                // Not yet moved this step: at its gathered position. A
+                // segment that did not move it finds it again
+                if (next_ > 0 && order_[next_ - 1] == &p)
+                {
+                    return toPoint(start_[next_ - 1]);
+                }
+                // The walk's next parcel is the next gathered one; a few
+                // further on should one be missing
+                const size_t end = std::min(order_.size(), next_ + 8);
+                for (size_t k = next_; k < end; ++k)
+                {
+                    if (order_[k] == &p)
+                    {
+                        next_ = k + 1;
+                        return toPoint(start_[k]);
+                    }
+                }
+            }
+            return p.position();
+        }
+
+
+private:
+
+        static point toPoint(const contactLaw::vec3& x)
+        {
+            return point(x.x, x.y, x.z);
         }
 };
 

@@ -14,8 +14,10 @@ Description
     (6-7 % of a chamber shot's and of the flowing column's samples, perf,
     2026-12-23). Each segment is the same: the Courant-limited fraction,
     trackToFace, the age, the cloud function objects' postFace and
-    postMove, and hitFace with the cloud itself, so that patches, walls
-    and processor faces act as before. With no forces the skipped calc
+    postMove (the first segment's start from the engine's gathered
+    position, PositionTrackingCloud::segmentStart: 3 % of the column's
+    samples went to working it out again), and hitFace with the cloud
+    itself, so that patches, walls and processor faces act as before. With no forces the skipped calc
     left the velocity as it was (Euler: U + 0), so the positions are those
     of the generic move to the bit.
 
@@ -57,7 +59,7 @@ inline bool KinematicParcel<particle>::move
 
     while (ttd.keepParticle && !ttd.switchProcessor && p.stepFraction() < 1)
     {
-        const point start = p.position();
+        const point start = tracking.segmentStart(p);
         const scalar sfrac = p.stepFraction();
 
         // The step's displacement, and the fraction of it this segment

@@ -400,7 +400,7 @@ void Foam::GreenSandFast<CloudType>::track
     // velocity already, and each parcel's own velocity is given back after
     // (PositionTrackingCloud: the move without the force update)
     td.part() = parcelType::trackingData::tpLinearTrack;
-    PositionTrackingCloud<TrackCloudType> tracking(cloud);
+    PositionTrackingCloud<TrackCloudType> tracking(cloud, parcels_, x0_);
     Cloud<parcelType>& base = cloud;
     base.move(tracking, td, deltaT);
 }
