@@ -12,14 +12,16 @@ Description
     starts the step.
 
     Cloud::move hands its cloud argument's type down to each parcel's move.
-    KinematicParcel::move calls the parcel's calc at every face it meets
-    (the cell values, the dispersion, the forces and the velocity's
+    KinematicParcel::move splits a parcel's step into parts of at most
+    maxCo (0.3) of it and calls the parcel's calc after each and at every
+    face (the cell values, the dispersion, the forces and the velocity's
     integration): work the engine has already done over its sub-steps, and
     which changes nothing here, as the engine takes the forces out and
     gives each parcel its own velocity back after the tracking. A move for
-    this type without that call (sandShotCloudTracking.H, for the solver's
-    cloud) tracks to the same faces in the same order: the same positions,
-    patch hits, processor transfers and function-object calls, to the bit.
+    this type without that call, along the step's straight line in one
+    segment to each face (sandShotCloudTracking.H, for the solver's cloud),
+    meets the same faces in the same order: the same patch hits, processor
+    transfers and function-object calls, the positions to round-off.
 
     The start of a parcel's first segment (the cloud function objects'
     postMove takes it) is the position the engine gathered it at, the

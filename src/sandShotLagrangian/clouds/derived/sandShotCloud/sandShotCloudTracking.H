@@ -5,21 +5,25 @@
 Description
     The parcels' move for the fast engine's one tracking a fluid step
     (PositionTrackingCloud of the solver's cloud): OpenFOAM v1912's
-    KinematicParcel::move without its calc block.
+    KinematicParcel::move without its calc block and without maxCo's
+    parts.
 
     An explicit specialisation of KinematicParcel<particle>::move for that
     cloud type: Cloud::move and CollidingParcel::move are OpenFOAM's, and
     only this tracking, which GreenSandFast::track alone asks for, leaves
     out the cell values, dispersion and force integration at each face
     (6-7 % of a chamber shot's and of the flowing column's samples, perf,
-    2026-12-23). Each segment is the same: the Courant-limited fraction,
-    trackToFace, the age, the cloud function objects' postFace and
-    postMove (the first segment's start from the engine's gathered
-    position, PositionTrackingCloud::segmentStart: 3 % of the column's
-    samples went to working it out again), and hitFace with the cloud
-    itself, so that patches, walls and processor faces act as before. With no forces the skipped calc
-    left the velocity as it was (Euler: U + 0), so the positions are those
-    of the generic move to the bit.
+    2026-12-23) and tracks the rest of the step in one segment to the next
+    face: maxCo (0.3 by default) splits the step only so that calc
+    integrates the forces in short parts, and it cost four or more
+    trackToFace calls a parcel a step (48 million segments over the
+    default chamber's shot). Each segment then is as OpenFOAM's: trackToFace,
+    the age, the cloud function objects' postFace and postMove (the first
+    segment's start from the engine's gathered position,
+    PositionTrackingCloud::segmentStart), and hitFace with the cloud
+    itself, so that patches, walls and processor faces act as before.
+    With no forces the skipped calc left the velocity as it was (Euler:
+    U + 0); the straight line is the same, its end to round-off.
 
     Included by sandShotCloud.H, before any use instantiates the move.
 
@@ -54,22 +58,17 @@ inline bool KinematicParcel<particle>::move
     ttd.switchProcessor = false;
     ttd.keepParticle = true;
 
-    const scalarField& cellLengthScale = cloud.cellLengthScale();
-    const scalar maxCo = cloud.solution().maxCo();
-
     while (ttd.keepParticle && !ttd.switchProcessor && p.stepFraction() < 1)
     {
         const point start = tracking.segmentStart(p);
         const scalar sfrac = p.stepFraction();
 
-        // The step's displacement, and the fraction of it this segment
-        // tracks (within maxCo of the step and of the cell's length)
+        // The step's displacement, the rest of it in one segment: maxCo
+        // splits a step so that calc integrates the forces in short parts,
+        // and there is no calc here
         const vector s = trackTime*U_;
-        const scalar l = cellLengthScale[p.cell()];
         const vector d = p.deviationFromMeshCentre();
-        scalar f = 1 - p.stepFraction();
-        f = min(f, maxCo);
-        f = min(f, maxCo*l/max(SMALL*l, mag(s)));
+        const scalar f = 1 - p.stepFraction();
 
         if (p.active())
         {
