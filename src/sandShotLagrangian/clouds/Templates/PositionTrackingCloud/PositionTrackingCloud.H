@@ -15,13 +15,14 @@ Description
     KinematicParcel::move splits a parcel's step into parts of at most
     maxCo (0.3) of it and calls the parcel's calc after each and at every
     face (the cell values, the dispersion, the forces and the velocity's
-    integration): work the engine has already done over its sub-steps, and
-    which changes nothing here, as the engine takes the forces out and
-    gives each parcel its own velocity back after the tracking. A move for
-    this type without that call, along the step's straight line in one
-    segment to each face (sandShotCloudTracking.H, for the solver's cloud),
-    meets the same faces in the same order: the same patch hits, processor
-    transfers and function-object calls, the positions to round-off.
+    integration): work the engine has already done over its sub-steps,
+    and which it overrides, as it gives each parcel its own velocity back
+    after the tracking. A move for this type without that call, along the
+    step's straight line in one segment to each face
+    (sandShotCloudTracking.H, for the solver's cloud), meets the same faces
+    in the same order: the same patch hits and processor transfers, the
+    positions to round-off; the cloud function objects' postMove sees a
+    segment for each face met instead of each part.
 
     The start of a parcel's first segment (the cloud function objects'
     postMove takes it) is the position the engine gathered it at, the

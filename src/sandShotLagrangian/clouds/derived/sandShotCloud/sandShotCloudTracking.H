@@ -22,8 +22,9 @@ Description
     segment's start from the engine's gathered position,
     PositionTrackingCloud::segmentStart), and hitFace with the cloud
     itself, so that patches, walls and processor faces act as before.
-    With no forces the skipped calc left the velocity as it was (Euler:
-    U + 0); the straight line is the same, its end to round-off.
+    What calc did to the velocity the engine undid after the tracking, as
+    it gives each parcel its own velocity back; the straight line is the
+    same, its end to round-off.
 
     Included by sandShotCloud.H, before any use instantiates the move.
 
