@@ -464,7 +464,8 @@ private:
         void buildNeighbours(const historySource source);
 
         //- A built list (its first nPairs entries) takes the old one's
-        //  place; the rolling histories only when given
+        //  place, which becomes the spare list; the rolling histories only
+        //  when given
         void installList
         (
             const label nPairs,
@@ -481,14 +482,6 @@ private:
         (
             const label size,
             const bool rolling,
-            std::vector<label>& nbr,
-            std::vector<contactLaw::vec3>& history,
-            std::vector<contactLaw::vec3>& rollingHistory
-        );
-
-        //- The list just replaced, kept for the next rebuild
-        void keepSpareList
-        (
             std::vector<label>& nbr,
             std::vector<contactLaw::vec3>& history,
             std::vector<contactLaw::vec3>& rollingHistory

@@ -134,7 +134,6 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     }
 
     installList(nPairs, start, nbr, history, rollingHistory);
-    keepSpareList(nbr, history, rollingHistory);
     updatePairConstants();
 
     xBuild_.assign(x_.begin(), x_.begin() + nReal_);
@@ -417,6 +416,11 @@ void Foam::GreenSandFast<CloudType>::installList
     nbr_.swap(nbr);
     history_.swap(history);
     rollingHistory_.swap(rollingHistory);
+
+    // The list replaced, for the next rebuild to fill (takeSpareList)
+    spareNbr_.swap(nbr);
+    spareHistory_.swap(history);
+    spareRollingHistory_.swap(rollingHistory);
 }
 
 
@@ -439,20 +443,6 @@ void Foam::GreenSandFast<CloudType>::takeSpareList
     }
     history.resize(nbr.size());
     rollingHistory.resize(rolling ? nbr.size() : 0);
-}
-
-
-template<class CloudType>
-void Foam::GreenSandFast<CloudType>::keepSpareList
-(
-    std::vector<label>& nbr,
-    std::vector<contactLaw::vec3>& history,
-    std::vector<contactLaw::vec3>& rollingHistory
-)
-{
-    spareNbr_.swap(nbr);
-    spareHistory_.swap(history);
-    spareRollingHistory_.swap(rollingHistory);
 }
 
 
@@ -918,7 +908,6 @@ bool Foam::GreenSandFast<CloudType>::renumberRows
         }
     }
     installList(nPairs, start, nbr, sortedHistory, sortedRolling);
-    keepSpareList(nbr, sortedHistory, sortedRolling);
     updatePairConstants();
 
     xBuild_.swap(build);
