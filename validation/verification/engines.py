@@ -27,6 +27,14 @@ Had they been lost (each contact's tangential spring starting anew at 25
 ms, tried by hand) the velocities part by 7e-2 and the spins by 0.2 of
 their largest value; kept, by 3e-12 and 7e-12 (2026-12-15).
 
+The fast engine tracks a parcel from the kept transform of its tet
+(stationaryTetTransforms) when the step's segment ends in that tet, and
+leaves the others to OpenFOAM's trackToFace. Check: the 40 ms bed once
+more with keepTetTransforms false (OpenFOAM's tracking alone); more than
+half of the segments and fewer than all must have been tracked within
+their tet, and the positions, velocities and spins written at 40 ms and
+every sphere's history must be the same to the bit.
+
 The fast engine renews only the rows of the particles that have moved a
 fifth of the skin on request (partialRebuild true, serial runs). Checks,
 on the bed run to 100 ms (from 70 ms on fewer than a quarter of the
@@ -108,10 +116,49 @@ def with_late_sphere(case):
     open(cloud, 'w').write(new)
 
 
+def within_tet(log):
+    """The last write time's count of the tracking's segments that ended in
+    the tet they began in: (within, all)."""
+    counts = re.findall(r'segments within their tet (\S+) of (\S+)', log)
+    V.require('segments within their tet counted', bool(counts))
+    return float(counts[-1][0]), float(counts[-1][1])
+
+
+def same_bytes(caseA, caseB, path):
+    with open(os.path.join(caseA, path), 'rb') as a, \
+            open(os.path.join(caseB, path), 'rb') as b:
+        return a.read() == b.read()
+
+
 def main():
     pair = log_series(V.run(engine_case('pairCollision')))
     fastCase = engine_case('greenSandFast')
-    fast = log_series(V.run(fastCase))
+    V.set_entry(fastCase, 'system/controlDict', 'writeFormat', 'binary')
+    fastLog = V.run(fastCase)
+    fast = log_series(fastLog)
+
+    # The tracking from the kept tet transforms against OpenFOAM's alone:
+    # the same operations on the same numbers, so the same bits. Had one
+    # rounding differed (a fused multiply-add, tried by hand 2026-12-24),
+    # the runs would part, and every later step with them
+    plainCase = engine_case('greenSandFast', 'openfoamTracking')
+    V.set_entry(plainCase, 'system/controlDict', 'writeFormat', 'binary')
+    set_fast_entry(plainCase, 'keepTetTransforms false')
+    plainLog = V.run(plainCase)
+    V.header('The kept tet transforms (keepTetTransforms) against '
+             'OpenFOAM\'s tracking alone')
+    within, segments = within_tet(fastLog)
+    V.bound('segments tracked within their tet, of all', within/segments,
+            lower=0.5, upper=0.9999)
+    V.require('OpenFOAM\'s tracking alone counts no segment',
+              'segments within their tet' not in plainLog)
+    for path in ('0.04/lagrangian/sandCloud/positions',
+                 '0.04/lagrangian/sandCloud/U',
+                 '0.04/lagrangian/sandCloud/angularMomentum'):
+        V.require('%s the same to the bit' % path,
+                  same_bytes(fastCase, plainCase, path))
+    V.require('the particle histories the same to the bit',
+              V.particle_history(fastCase) == V.particle_history(plainCase))
 
     def agree(a_series, b_series, tolerances=(0.01, 0.05)):
         V.check('steps', len(a_series), len(b_series), 0)

@@ -27,9 +27,15 @@ Description
     The start of a parcel's first segment (the cloud function objects'
     postMove takes it) is the position the engine gathered it at, the
     same bits as the parcel's own position: Cloud::move walks the parcels
-    in the order they were gathered, so a cursor finds each one; any
+    in the order they were gathered, so a cursor finds each one (by its
+    address and its origProc and origId, so that a parcel that took a
+    deleted one's memory does not take its start); any
     other (a later segment, an arrival from another processor) works its
     position out from the mesh, as KinematicParcel::move does.
+
+    It also carries the step's time and the mesh's kept tet transforms
+    (stationaryTetTransforms), with which a parcel's segment that ends in
+    the tet it starts in is tracked without working them out again.
 
 \*---------------------------------------------------------------------------*/
 
@@ -38,6 +44,7 @@ Description
 
 #include "point.H"
 #include "contactVector.H"
+#include "stationaryTetTransforms.H"
 
 #include <algorithm>
 #include <vector>
@@ -63,9 +70,17 @@ private:
     //- The parcels in the order gathered, and where each starts the step
     const std::vector<parcelType*>& order_;
     const std::vector<contactLaw::vec3>& start_;
+    const std::vector<label>& origProc_;
+    const std::vector<label>& origId_;
 
     //- The next of them the walk is expected to reach
     size_t next_;
+
+    //- The mesh's tet transforms, kept from step to step
+    stationaryTetTransforms& tetTransforms_;
+
+    //- The step's time
+    const scalar trackTime_;
 
 
 public:
@@ -76,13 +91,21 @@ public:
         (
             CloudType& cloud,
             const std::vector<parcelType*>& order,
-            const std::vector<contactLaw::vec3>& start
+            const std::vector<contactLaw::vec3>& start,
+            const std::vector<label>& origProc,
+            const std::vector<label>& origId,
+            stationaryTetTransforms& tetTransforms,
+            const scalar trackTime
         )
         :
             cloud_(cloud),
             order_(order),
             start_(start),
-            next_(0)
+            origProc_(origProc),
+            origId_(origId),
+            next_(0),
+            tetTransforms_(tetTransforms),
+            trackTime_(trackTime)
         {}
 
 
@@ -93,6 +116,16 @@ public:
             return cloud_;
         }
 
+        stationaryTetTransforms& tetTransforms()
+        {
+            return tetTransforms_;
+        }
+
+        scalar trackTime() const
+        {
+            return trackTime_;
+        }
+
         //- Where the parcel's segment starts: its position
         point segmentStart(const parcelType& p)
         {
@@ -100,7 +133,7 @@ public:
             {
                 // Not yet moved this step: at its gathered position. A
                 // segment that did not move it finds it again
-                if (next_ > 0 && order_[next_ - 1] == &p)
+                if (next_ > 0 && gathered(next_ - 1, p))
                 {
                     return toPoint(start_[next_ - 1]);
                 }
@@ -109,7 +142,7 @@ public:
                 const size_t end = std::min(order_.size(), next_ + 8);
                 for (size_t k = next_; k < end; ++k)
                 {
-                    if (order_[k] == &p)
+                    if (gathered(k, p))
                     {
                         next_ = k + 1;
                         return toPoint(start_[k]);
@@ -121,6 +154,14 @@ public:
 
 
 private:
+
+        //- Whether the k-th parcel gathered is this one
+        bool gathered(const size_t k, const parcelType& p) const
+        {
+            return
+                order_[k] == &p
+             && origId_[k] == p.origId() && origProc_[k] == p.origProc();
+        }
 
         static point toPoint(const contactLaw::vec3& x)
         {

@@ -58,7 +58,12 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     partialRebuilds_(0),
     crossedHistories_(0),
     renumberings_(0),
-    steps_(0)
+    steps_(0),
+    tetTransforms_
+    (
+        owner.mesh(),
+        this->coeffDict().getOrDefault("keepTetTransforms", true)
+    )
 {
     const dictionary& coeffs = this->coeffDict();
 
@@ -99,7 +104,8 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
 :
     CollisionModel<CloudType>(cm),
     pair_(cm.pair_),
-    wall_(cm.wall_)
+    wall_(cm.wall_),
+    tetTransforms_(cm.owner().mesh(), false)
 {
     NotImplemented;
 }
@@ -400,7 +406,14 @@ void Foam::GreenSandFast<CloudType>::track
     // velocity already, and each parcel's own velocity is given back after
     // (PositionTrackingCloud: the move without the force update)
     td.part() = parcelType::trackingData::tpLinearTrack;
-    PositionTrackingCloud<TrackCloudType> tracking(cloud, parcels_, x0_);
+    if (this->owner().mesh().topoChanging())
+    {
+        tetTransforms_.reset();
+    }
+    PositionTrackingCloud<TrackCloudType> tracking
+    (
+        cloud, parcels_, x0_, origProc_, origId_, tetTransforms_, deltaT
+    );
     Cloud<parcelType>& base = cloud;
     base.move(tracking, td, deltaT);
 }
@@ -619,6 +632,15 @@ void Foam::GreenSandFast<CloudType>::advance
             << " images lent, "
             << returnReduce(crossedHistories_ - crossed0, sumOp<label>())
             << " pair histories from another processor";
+    }
+    if (time.writeTime() && tetTransforms_.valid())
+    {
+        // The tracking's segments since the start that ended in the tet
+        // they began in, from the kept transforms
+        Info<< ", segments within their tet "
+            << returnReduce(scalar(tetTransforms_.nWithinTet()), sumOp<scalar>())
+            << " of "
+            << returnReduce(scalar(tetTransforms_.nSegments()), sumOp<scalar>());
     }
     Info<< endl;
 }

@@ -75,6 +75,7 @@ Usage
         skin                    0.25;   // of maxInteractionDistance
         partialRebuild          false;  // true: the moved particles' rows
         checkNeighbourList      false;  // check the list each sub-step
+        keepTetTransforms       true;   // false: OpenFOAM's tracking alone
         greenSandPairCoeffs { ... }     // as for pairCollision
         greenSandWallCoeffs { ... }
     }
@@ -399,6 +400,12 @@ private:
             //- Lists kept through a renumbering (renumberRows)
             label renumberings_;
             label steps_;
+
+
+        //- The mesh's tet transforms, worked out once for the tracking
+        //  (stationaryTetTransforms)
+
+            stationaryTetTransforms tetTransforms_;
 
 
     // Private Member Functions
