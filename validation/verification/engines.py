@@ -33,7 +33,12 @@ leaves the others to OpenFOAM's trackToFace. Check: the 40 ms bed once
 more with keepTetTransforms false (OpenFOAM's tracking alone); more than
 half of the segments and fewer than all must have been tracked within
 their tet, and the positions, velocities and spins written at 40 ms and
-every sphere's history must be the same to the bit.
+every sphere's history must be the same to the bit. And the segments'
+starts that the cloud function objects' postMove gets (the first from the
+position the engine gathered the parcel at): OpenFOAM's particleCollector
+on a plane at 30 mm, counting downward crossings + and upward ones -, must
+count the mass of the spheres that end below it less those that start
+there, to 1e-9 (2026-12-24: 315 spheres, 3.2986722863e-3 kg both).
 
 The fast engine renews only the rows of the particles that have moved a
 fifth of the skin on request (partialRebuild true, serial runs). Checks,
@@ -47,6 +52,7 @@ sums' order differs): the mass to 1e-12, the kinetic energies within 1e-9
 of their peaks (measured 2026-12-22: 9e-12 linear, 3e-11 rotational).
 """
 
+import math
 import os
 import re
 
@@ -130,6 +136,40 @@ def same_bytes(caseA, caseB, path):
         return a.read() == b.read()
 
 
+def with_collector(case, height):
+    """OpenFOAM's particleCollector on a horizontal square across the box
+    at `height` [m], counting downward crossings positive and upward ones
+    negative (its postMove takes each segment's start from the engine's
+    tracking: PositionTrackingCloud::segmentStart)."""
+    cloud = os.path.join(case, 'constant', 'sandCloudProperties')
+    text = open(cloud).read()
+    collector = """cloudFunctions
+{
+    collector
+    {
+        type            particleCollector;
+        mode            polygon;
+        polygons        (((0 %(y)g 0) (0.024 %(y)g 0) (0.024 %(y)g 0.024)
+                          (0 %(y)g 0.024)));
+        normal          (0 -1 0);
+        negateParcelsOppositeNormal yes;
+        removeCollected no;
+        resetOnWrite    no;
+        surfaceFormat   none;
+        log             yes;
+    }
+""" % {'y': height}
+    new = re.sub(r'cloudFunctions\s*\{', collector, text, count=1)
+    V.require('particleCollector added', new != text)
+    open(cloud, 'w').write(new)
+
+
+def heights(path):
+    """The y of each position in an ASCII vectorField or positions file."""
+    return [float(m.group(1)) for m in
+            re.finditer(r'^\(\S+ (\S+) \S+\)', open(path).read(), re.M)]
+
+
 def main():
     pair = log_series(V.run(engine_case('pairCollision')))
     fastCase = engine_case('greenSandFast')
@@ -159,6 +199,28 @@ def main():
                   same_bytes(fastCase, plainCase, path))
     V.require('the particle histories the same to the bit',
               V.particle_history(fastCase) == V.particle_history(plainCase))
+
+    # The segments' starts the cloud function objects see: a plane at
+    # 30 mm, through which the falling lattice's middle layers pass. Each
+    # crossing counts its sphere's mass, downwards + and upwards -, so the
+    # sum is fixed by where the spheres start and end, whatever their paths
+    collectorCase = engine_case('greenSandFast', 'collector')
+    plane = 0.03
+    with_collector(collectorCase, plane)
+    collectorLog = V.run(collectorCase)
+    collected = [float(x) for x in
+                 re.findall(r'sum\(total mass\) = (\S+)', collectorLog)]
+    V.require('particleCollector output written', bool(collected))
+    start = heights(os.path.join(collectorCase, 'constant', 'bedPositions'))
+    end = heights(os.path.join(collectorCase, '0.04', 'lagrangian',
+                               'sandCloud', 'positions'))
+    sphereMass = 2500*math.pi*0.002**3/6
+    crossed = (sum(y < plane for y in end) - sum(y < plane for y in start))
+    V.header('OpenFOAM\'s particleCollector on the engine\'s tracking')
+    V.bound('spheres that end below the plane, less those that start '
+            'there', crossed, lower=50)
+    V.check('mass the collector counted / the spheres\' that crossed',
+            collected[-1]/(crossed*sphereMass), 1, rel_tol=1e-9)
 
     def agree(a_series, b_series, tolerances=(0.01, 0.05)):
         V.check('steps', len(a_series), len(b_series), 0)

@@ -17,11 +17,15 @@ Description
     face: maxCo (0.3 by default) splits the step only so that calc
     integrates the forces in short parts, and it cost four or more
     trackToFace calls a parcel a step (48 million segments over the
-    default chamber's shot). Each segment then is as OpenFOAM's: trackToFace,
+    default chamber's shot). Each segment then is as OpenFOAM's (an
+    explicit specialisation of particle::trackToAndHitFace): trackToFace,
     the age, the cloud function objects' postFace and postMove (the first
     segment's start from the engine's gathered position,
     PositionTrackingCloud::segmentStart), and hitFace with the cloud
-    itself, so that patches, walls and processor faces act as before.
+    itself, so that patches, walls and processor faces act as before. A
+    segment that ends in the tet it starts in (97-99.7 % of them) takes
+    the tet's kept transform (stationaryTetTransforms) instead of
+    trackToFace working it out again: the same bits.
     What calc did to the velocity the engine undid after the tracking, as
     it gives each parcel its own velocity back; the straight line is the
     same, its end to round-off.
