@@ -54,7 +54,10 @@ void Foam::stationaryTetTransforms::reset()
     // Zeroed pages the system maps only as they are written
     slots_.reset
     (
-        static_cast<scalar*>(std::calloc(max(n, 1)*slotSize, sizeof(scalar)))
+        static_cast<scalar*>
+        (
+            std::calloc(size_t(max(n, 1))*slotSize, sizeof(scalar))
+        )
     );
     if (!slots_)
     {

@@ -12,8 +12,10 @@ Description
     fluid step (sandShotCloudTracking.H).
 
     OpenFOAM's trackToFace works the transform out again from the mesh at
-    every call, with the parcel's position, which it does not use: 14 % of
-    the flowing column's samples (perf, 2026-12-23). Most parcels end a
+    every call, with the parcel's position, which it does not use: most of
+    the 14 % of the flowing column's samples that trackToFace took (perf,
+    2026-12-23; the whole tracking 5.4 % with the transforms kept,
+    2026-12-24). Most parcels end a
     fluid step in the tet they began it in; for them the kept transform
     gives the same coordinates to the bit.
 
@@ -116,7 +118,9 @@ public:
               ? ownerStart_[tetFacei]
               : neighbourStart_[tetFacei];
 
-            return slots_.get() + slotSize*(start + tetPti - 1);
+            // In size_t: 13 scalars a tet pass a label's range at 165
+            // million tets
+            return slots_.get() + size_t(slotSize)*size_t(start + tetPti - 1);
         }
 
         //- Keep a transform in its slot; a determinant that is not
