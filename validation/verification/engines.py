@@ -33,7 +33,12 @@ leaves the others to OpenFOAM's trackToFace. Check: the 40 ms bed once
 more with keepTetTransforms false (OpenFOAM's tracking alone); more than
 half of the segments and fewer than all must have been tracked within
 their tet, and the positions, velocities and spins written at 40 ms and
-every sphere's history must be the same to the bit. And the segments'
+every sphere's history must be the same to the bit. The same bits with
+skipFacesBehindFlatSites false, which works out every wall face in reach
+as PairCollision does, where the engine passes over a face clear of its
+boundary and wholly behind a flat site's plane (its nearest point would
+be that site's duplicate); at least a tenth of those clear of their
+boundary must have been passed over. And the segments'
 starts that the cloud function objects' postMove gets (the first from the
 position the engine gathered the parcel at): OpenFOAM's particleCollector
 on a plane at 30 mm, counting downward crossings + and upward ones -, must
@@ -122,11 +127,25 @@ def with_late_sphere(case):
     open(cloud, 'w').write(new)
 
 
+# A count in the log (followed by a comma where another count follows)
+NUMBER = r'[-+.\deE]+'
+
+
 def within_tet(log):
     """The last write time's count of the tracking's segments that ended in
     the tet they began in: (within, all)."""
-    counts = re.findall(r'segments within their tet (\S+) of (\S+)', log)
+    counts = re.findall(r'segments within their tet (%s) of (%s)'
+                        % (NUMBER, NUMBER), log)
     V.require('segments within their tet counted', bool(counts))
+    return float(counts[-1][0]), float(counts[-1][1])
+
+
+def behind_flat_sites(log):
+    """The last write time's count of the wall faces passed over behind a
+    flat site, of those clear of their boundary: (passed, all)."""
+    counts = re.findall(r'wall faces behind a flat site (%s) of (%s)'
+                        % (NUMBER, NUMBER), log)
+    V.require('wall faces behind a flat site counted', bool(counts))
     return float(counts[-1][0]), float(counts[-1][1])
 
 
@@ -134,6 +153,27 @@ def same_bytes(caseA, caseB, path):
     with open(os.path.join(caseA, path), 'rb') as a, \
             open(os.path.join(caseB, path), 'rb') as b:
         return a.read() == b.read()
+
+
+def fast_variant(name, entry):
+    """The 40 ms bed on greenSandFast, written binary, with one more entry
+    in greenSandFastCoeffs: (case, log)."""
+    case = engine_case('greenSandFast', name)
+    V.set_entry(case, 'system/controlDict', 'writeFormat', 'binary')
+    set_fast_entry(case, entry)
+    return case, V.run(case)
+
+
+def require_same_bits(caseA, caseB):
+    """The positions, velocities and spins written at 40 ms and every
+    sphere's history the same to the bit in both cases."""
+    for path in ('0.04/lagrangian/sandCloud/positions',
+                 '0.04/lagrangian/sandCloud/U',
+                 '0.04/lagrangian/sandCloud/angularMomentum'):
+        V.require('%s the same to the bit' % path,
+                  same_bytes(caseA, caseB, path))
+    V.require('the particle histories the same to the bit',
+              V.particle_history(caseA) == V.particle_history(caseB))
 
 
 def with_collector(case, height):
@@ -181,10 +221,8 @@ def main():
     # the same operations on the same numbers, so the same bits. Had one
     # rounding differed (a fused multiply-add, tried by hand 2026-12-24),
     # the runs would part, and every later step with them
-    plainCase = engine_case('greenSandFast', 'openfoamTracking')
-    V.set_entry(plainCase, 'system/controlDict', 'writeFormat', 'binary')
-    set_fast_entry(plainCase, 'keepTetTransforms false')
-    plainLog = V.run(plainCase)
+    plainCase, plainLog = fast_variant('openfoamTracking',
+                                       'keepTetTransforms false')
     V.header('The kept tet transforms (keepTetTransforms) against '
              'OpenFOAM\'s tracking alone')
     within, segments = within_tet(fastLog)
@@ -192,13 +230,22 @@ def main():
             lower=0.5, upper=0.9999)
     V.require('OpenFOAM\'s tracking alone counts no segment',
               'segments within their tet' not in plainLog)
-    for path in ('0.04/lagrangian/sandCloud/positions',
-                 '0.04/lagrangian/sandCloud/U',
-                 '0.04/lagrangian/sandCloud/angularMomentum'):
-        V.require('%s the same to the bit' % path,
-                  same_bytes(fastCase, plainCase, path))
-    V.require('the particle histories the same to the bit',
-              V.particle_history(fastCase) == V.particle_history(plainCase))
+    require_same_bits(fastCase, plainCase)
+
+    # The wall faces passed over behind a flat site against every face in
+    # reach worked out (PairCollision's way): such a face's nearest point
+    # is a duplicate of the flat site (GreenSandFast.H, behindFlatSite),
+    # so the sites, and the bits, are the same
+    allFacesCase, allFacesLog = fast_variant(
+        'allWallFaces', 'skipFacesBehindFlatSites false')
+    V.header('Wall faces behind a flat site passed over '
+             '(skipFacesBehindFlatSites) against every face worked out')
+    passed, clear = behind_flat_sites(fastLog)
+    V.bound('faces passed over behind a flat site, of those clear of '
+            'their boundary', passed/clear, lower=0.1, upper=1)
+    V.require('every face worked out passes none over',
+              'wall faces behind a flat site' not in allFacesLog)
+    require_same_bits(fastCase, allFacesCase)
 
     # The segments' starts the cloud function objects see: a plane at
     # 30 mm, through which the falling lattice's middle layers pass. Each

@@ -43,6 +43,12 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     (
         this->coeffDict().getOrDefault("checkNeighbourList", false)
     ),
+    skipFacesBehindFlatSites_
+    (
+        this->coeffDict().getOrDefault("skipFacesBehindFlatSites", true)
+    ),
+    facesBehindFlatSites_(0),
+    facesClearOfBoundary_(0),
     wallBinSize_(0),
     wallBinOrigin_(Zero),
     wallBinsX_(0),
@@ -641,6 +647,15 @@ void Foam::GreenSandFast<CloudType>::advance
             << returnReduce(scalar(tetTransforms_.nWithinTet()), sumOp<scalar>())
             << " of "
             << returnReduce(scalar(tetTransforms_.nSegments()), sumOp<scalar>());
+    }
+    if (time.writeTime() && skipFacesBehindFlatSites_)
+    {
+        // The wall faces since the start passed over behind a flat site
+        Info<< ", wall faces behind a flat site "
+            << returnReduce(facesBehindFlatSites_, sumOp<scalar>())
+            << " of "
+            << returnReduce(facesClearOfBoundary_, sumOp<scalar>())
+            << " clear of their boundary";
     }
     Info<< endl;
 }

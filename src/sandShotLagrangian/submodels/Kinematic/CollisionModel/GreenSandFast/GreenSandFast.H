@@ -76,6 +76,8 @@ Usage
         partialRebuild          false;  // true: the moved particles' rows
         checkNeighbourList      false;  // check the list each sub-step
         keepTetTransforms       true;   // false: OpenFOAM's tracking alone
+        skipFacesBehindFlatSites true;  // false: every wall face in reach
+                                        // worked out (PairCollision's way)
         greenSandPairCoeffs { ... }     // as for pairCollision
         greenSandWallCoeffs { ... }
     }
@@ -138,6 +140,17 @@ private:
     static constexpr int contactBatchSize = 32;
 
 
+    //- Where a particle stands to a wall face: beyond its reach; over
+    //  it (the projection inside its edges, the nearest point); by its
+    //  boundary; or clear of the boundary (a planar convex face whose
+    //  projection lies outside an edge by more than 1e-4 radii: its
+    //  nearest point, if in reach, cannot be a flat site); then taken as
+    //  a flat site
+    enum class faceSide : unsigned char
+    {
+        beyondReach, over, byBoundary, clearOfBoundary, flat
+    };
+
     //- A particle's contact sites on the mesh walls in a sub-step, as
     //  OpenFOAM's PairCollision classifies them: flat (a face's interior),
     //  other (edges and corners, before the duplicates go) and sharp (the
@@ -150,6 +163,17 @@ private:
         DynamicList<vector> flatU, otherU, sharpU;
         DynamicList<label> flatPatch, otherPatch, sharpPatch;
         DynamicList<scalar> flatExclusion, otherDistances, sharpExclusion;
+
+        //- Each flat site's face when it is the projection onto that
+        //  face (else -1), and the particle's height over its plane
+        DynamicList<label> flatFace;
+        DynamicList<scalar> flatHeight;
+
+        //- Each candidate face's side and nearest point, as the first
+        //  pass found them
+        DynamicList<faceSide> side;
+        DynamicList<point> nearPoint;
+        DynamicList<scalar> nearDistance;
     };
 
 
@@ -253,6 +277,14 @@ private:
         bool partialRebuild_;
         bool checkNeighbourList_;
 
+        //- Whether a wall face clear of its boundary and wholly behind a
+        //  flat site's plane is passed over (behindFlatSite), and how
+        //  many such faces were, of those clear of their boundary in
+        //  reach of the plane (skipFacesBehindFlatSites, default true;
+        //  false works every one out, as PairCollision does)
+        bool skipFacesBehindFlatSites_;
+        mutable scalar facesBehindFlatSites_, facesClearOfBoundary_;
+
 
         // Wall faces, binned once
 
@@ -265,7 +297,9 @@ private:
             //  points (and the face over them), unit normal, centre, the
             //  largest distance of a point from the centre and from the
             //  plane, whether it is planar (then a projection inside its
-            //  edges is its nearest point) and its velocity this fluid
+            //  edges is its nearest point) and convex (then a point
+            //  outside an edge is that far from the face at least) and
+            //  its velocity this fluid
             //  step. The
             //  processor's own faces come first, with their mesh face and
             //  patch; then the copies of other processors' faces in reach
@@ -273,7 +307,7 @@ private:
             std::vector<face> wallLocalFace_;
             std::vector<vector> wallNormal_, wallCentre_, wallU_;
             std::vector<scalar> wallRadius_, wallOffPlane_;
-            std::vector<bool> wallPlanar_;
+            std::vector<bool> wallPlanar_, wallConvex_;
             std::vector<label> wallFace_, wallPatch_;
 
             //- The patch whose wall coefficients each binned face takes
@@ -330,6 +364,14 @@ private:
             // and its rolling spring's torque (empty without the spring)
             std::vector<label> nbrStart_, nbr_;
             std::vector<contactLaw::vec3> history_, rollingHistory_;
+
+            // A byte a listed pair: zero when both its histories are known
+            // to be zero, so that a pair apart is passed without reading
+            // them (most listed pairs of a flowing bed are apart: their 48
+            // bytes a sub-step were the column's largest stream of memory).
+            // Set for every non-zero history when a list is installed and
+            // for every touching pair, cleared when a pair apart is cleared
+            std::vector<unsigned char> historyHeld_;
 
             // The list before it, whose buffers the next rebuild fills: a
             // rebuild that allocated and zeroed its own (1.5 lists' room)
@@ -631,14 +673,26 @@ private:
             const bool last
         );
 
-        //- The nearest point of binned wall face w to a particle at pos
-        //  of radius r; false when the face is out of its reach
-        bool nearestOnFace
+        //- Where a particle at pos of radius r stands to binned wall
+        //  face w, and its height over the face's plane
+        faceSide sideOfFace
         (
             const label w,
             const point& pos,
             const scalar r,
-            pointHit& nearest
+            scalar& height
+        ) const;
+
+        //- Whether all of face w lies on or beyond the plane of a flat
+        //  site's face, away from the particle: then its nearest point,
+        //  in reach, is a duplicate of that site (the distance of a point
+        //  p of that plane or beyond from the site f obeys |f - p|^2 <=
+        //  |pos - p|^2 - height^2 < r^2 - height^2, the exclusion)
+        bool behindFlatSite
+        (
+            const label w,
+            const point& pos,
+            const wallSites& sites
         ) const;
 
         //- Particle i's wall contact sites on the mesh faces

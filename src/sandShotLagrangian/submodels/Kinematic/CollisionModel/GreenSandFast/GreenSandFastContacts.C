@@ -125,16 +125,21 @@ void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
                 // Cleared when the pair parts, not at every sub-step: most
                 // listed pairs of a flowing bed are apart and clear, and a
                 // write would dirty their lines each time
-                if (!isZero(history_[k]))
+                if (historyHeld_[k])
                 {
-                    history_[k] = vec3();
-                }
-                if (rolling && !isZero(rollingHistory_[k]))
-                {
-                    rollingHistory_[k] = vec3();
+                    if (!isZero(history_[k]))
+                    {
+                        history_[k] = vec3();
+                    }
+                    if (rolling && !isZero(rollingHistory_[k]))
+                    {
+                        rollingHistory_[k] = vec3();
+                    }
+                    historyHeld_[k] = 0;
                 }
                 continue;
             }
+            historyHeld_[k] = 1;
 
             if (uniform)
             {
@@ -169,60 +174,110 @@ void Foam::GreenSandFast<CloudType>::pairForces(const scalar h)
 
 
 template<class CloudType>
-bool Foam::GreenSandFast<CloudType>::nearestOnFace
+typename Foam::GreenSandFast<CloudType>::faceSide
+Foam::GreenSandFast<CloudType>::sideOfFace
 (
     const label w,
     const point& pos,
     const scalar r,
-    pointHit& nearest
+    scalar& height
 ) const
 {
     // Apart from the face's plane by a radius: no contact
     const vector& normal = wallNormal_[w];
-    const scalar height = (pos - wallCentre_[w]) & normal;
+    height = (pos - wallCentre_[w]) & normal;
     if (mag(height) >= r)
     {
-        return false;
+        return faceSide::beyondReach;
     }
 
     // A lower bound on the distance to any point of the face, from
     // the circle round its points (radius) and how far they stand
     // off its plane: beyond a radius, no contact. Most faces beside
-    // the one under a particle go here rather than to nearestPoint
-    // below. The margin (1e-6) leaves every face near the bound to
-    // the exact test, so the contacts are unchanged
+    // the one under a particle go here rather than to nearestPoint.
+    // The margin (1e-6) leaves every face near the bound to the exact
+    // test, so the contacts are unchanged (and so is the bound when the
+    // square root is left out inside the circle)
     {
         const vector inPlane(pos - wallCentre_[w] - height*normal);
-        const scalar across = max(mag(inPlane) - wallRadius_[w], 0);
+        const scalar across =
+            magSqr(inPlane) <= sqr(wallRadius_[w])
+          ? 0
+          : max(mag(inPlane) - wallRadius_[w], 0);
         const scalar off = max(mag(height) - wallOffPlane_[w], 0);
         if (sqr(across) + sqr(off) > sqr(r)*(1 + 1e-6))
         {
-            return false;
+            return faceSide::beyondReach;
         }
     }
 
+    if (!wallPlanar_[w])
+    {
+        return faceSide::byBoundary;
+    }
+
+    // A planar face: the projection, when inside every edge, is the
+    // nearest point. Outside an edge of a convex face by more than the
+    // margin, the nearest point q is at least that far from the
+    // projection, so the direction to q leaves the normal by more than
+    // PairCollision's flat-wall angle: q cannot be a flat site
     const face& f = wallLocalFace_[w];
     const pointField& points = wallPoints_[w];
-
-    // A planar face: the projection, when inside every edge, is
-    // the nearest point; else (an edge or corner) OpenFOAM's
-    bool inside = wallPlanar_[w];
     const point projection(pos - height*normal);
-    for (label e = 0; inside && e < f.size(); ++e)
+    const scalar margin = 1e-4*r + wallOffPlane_[w];
+    bool inside = true;
+    for (label e = 0; e < f.size(); ++e)
     {
         const point& a = points[f[e]];
         const point& b = points[f.nextLabel(e)];
-        inside = (((b - a) ^ (projection - a)) & normal) >= 0;
+        const scalar turn = ((b - a) ^ (projection - a)) & normal;
+        if (turn < 0)
+        {
+            inside = false;
+            if (wallConvex_[w] && sqr(turn) >= sqr(margin)*magSqr(b - a))
+            {
+                return faceSide::clearOfBoundary;
+            }
+        }
     }
-    if (inside)
+    return inside ? faceSide::over : faceSide::byBoundary;
+}
+
+
+template<class CloudType>
+bool Foam::GreenSandFast<CloudType>::behindFlatSite
+(
+    const label w,
+    const point& pos,
+    const wallSites& sites
+) const
+{
+    const pointField& points = wallPoints_[w];
+    forAll(sites.flatFace, k)
     {
-        nearest = pointHit(true, projection, mag(height), false);
+        const label F = sites.flatFace[k];
+        if (F < 0)
+        {
+            continue;
+        }
+        const vector& normal = wallNormal_[F];
+        const point& centre = wallCentre_[F];
+        const scalar height = sites.flatHeight[k];
+        bool behind = true;
+        forAll(points, p)
+        {
+            if (height*((points[p] - centre) & normal) > 0)
+            {
+                behind = false;
+                break;
+            }
+        }
+        if (behind)
+        {
+            return true;
+        }
     }
-    else
-    {
-        nearest = f.nearestPoint(pos, points);
-    }
-    return nearest.distance() < r;
+    return false;
 }
 
 
@@ -266,51 +321,112 @@ void Foam::GreenSandFast<CloudType>::classifyWallSites
     otherPoints.clear(); otherU.clear(); otherDistances.clear();
     sharpPoints.clear(); sharpU.clear(); sharpExclusion.clear();
     flatPatch.clear(); otherPatch.clear(); sharpPatch.clear();
+    sites.flatFace.clear(); sites.flatHeight.clear();
 
-    for (label q = wallCandidateStart_[i]; q < wallCandidateStart_[i + 1]; ++q)
+    const label q0 = wallCandidateStart_[i];
+    const label nCandidates = wallCandidateStart_[i + 1] - q0;
+    sites.side.resize(nCandidates);
+    sites.nearPoint.resize(nCandidates);
+    sites.nearDistance.resize(nCandidates);
+
+    // The flat sites first, in the candidates' order, as PairCollision
+    // lists them: every face but those clear of their boundary (which
+    // cannot give one) is placed now
+    for (label c = 0; c < nCandidates; ++c)
     {
-        const label w = wallCandidates_[q];
-        pointHit nearest(false, pos, GREAT, false);
-        if (!nearestOnFace(w, pos, r, nearest))
+        const label w = wallCandidates_[q0 + c];
+        scalar height;
+        faceSide side = sideOfFace(w, pos, r, height);
+        point nearPt(pos);
+        scalar distance = GREAT;
+        if (side == faceSide::over)
+        {
+            nearPt = pos - height*wallNormal_[w];
+            distance = mag(height);
+        }
+        else if (side == faceSide::byBoundary)
+        {
+            const pointHit nearest =
+                wallLocalFace_[w].nearestPoint(pos, wallPoints_[w]);
+            nearPt = nearest.rawPoint();
+            distance = nearest.distance();
+            if (!(distance < r))
+            {
+                side = faceSide::beyondReach;
+            }
+        }
+        if (side == faceSide::over || side == faceSide::byBoundary)
+        {
+            const vector toWall(normalised(nearPt - pos));
+            if ((wallNormal_[w] & toWall) > cosPhiMinFlatWall)
+            {
+                bool dup = false;
+                forAll(flatPoints, q)
+                {
+                    if
+                    (
+                        magSqr(flatPoints[q] - nearPt)
+                      < sqr(r*flatWallDuplicateExclusion)
+                    )
+                    {
+                        dup = true;
+                        break;
+                    }
+                }
+                if (!dup)
+                {
+                    flatPoints.append(nearPt);
+                    flatU.append(wallU_[w]);
+                    flatPatch.append(wallCoefficientPatch_[w]);
+                    flatExclusion.append(sqr(r) - sqr(distance));
+                    sites.flatFace.append(side == faceSide::over ? w : -1);
+                    sites.flatHeight.append(height);
+                }
+                side = faceSide::flat;
+            }
+        }
+        sites.side[c] = side;
+        sites.nearPoint[c] = nearPt;
+        sites.nearDistance[c] = distance;
+    }
+
+    // The other sites in the candidates' order. A face clear of its
+    // boundary and wholly behind a flat site's plane would be dropped
+    // as that site's duplicate below: it is not worked out
+    for (label c = 0; c < nCandidates; ++c)
+    {
+        const label w = wallCandidates_[q0 + c];
+        const faceSide side = sites.side[c];
+        if (side == faceSide::beyondReach || side == faceSide::flat)
         {
             continue;
         }
-        const vector& normal = wallNormal_[w];
-        const point& nearPt = nearest.rawPoint();
-        const vector toWall(normalised(nearPt - pos));
-        const scalar alignment = normal & toWall;
-        const vector& Uw = wallU_[w];
-
-        if (alignment > cosPhiMinFlatWall)
+        point nearPt(sites.nearPoint[c]);
+        scalar distance = sites.nearDistance[c];
+        if (side == faceSide::clearOfBoundary)
         {
-            bool dup = false;
-            forAll(flatPoints, q)
+            if (skipFacesBehindFlatSites_)
             {
-                if
-                (
-                    magSqr(flatPoints[q] - nearPt)
-                  < sqr(r*flatWallDuplicateExclusion)
-                )
+                ++facesClearOfBoundary_;
+                if (behindFlatSite(w, pos, sites))
                 {
-                    dup = true;
-                    break;
+                    ++facesBehindFlatSites_;
+                    continue;
                 }
             }
-            if (!dup)
+            const pointHit nearest =
+                wallLocalFace_[w].nearestPoint(pos, wallPoints_[w]);
+            if (!(nearest.distance() < r))
             {
-                flatPoints.append(nearPt);
-                flatU.append(Uw);
-                flatPatch.append(wallCoefficientPatch_[w]);
-                flatExclusion.append(sqr(r) - sqr(nearest.distance()));
+                continue;
             }
+            nearPt = nearest.rawPoint();
+            distance = nearest.distance();
         }
-        else
-        {
-            otherPoints.append(nearPt);
-            otherU.append(Uw);
-            otherPatch.append(wallCoefficientPatch_[w]);
-            otherDistances.append(nearest.distance());
-        }
+        otherPoints.append(nearPt);
+        otherU.append(wallU_[w]);
+        otherPatch.append(wallCoefficientPatch_[w]);
+        otherDistances.append(distance);
     }
 
     if (otherPoints.size())

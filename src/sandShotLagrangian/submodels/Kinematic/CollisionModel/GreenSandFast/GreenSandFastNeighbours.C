@@ -417,6 +417,15 @@ void Foam::GreenSandFast<CloudType>::installList
     history_.swap(history);
     rollingHistory_.swap(rollingHistory);
 
+    historyHeld_.resize(nPairs);
+    const bool rolling = !rollingHistory_.empty();
+    for (label k = 0; k < nPairs; ++k)
+    {
+        historyHeld_[k] =
+            !contactLaw::isZero(history_[k])
+         || (rolling && !contactLaw::isZero(rollingHistory_[k]));
+    }
+
     // The list replaced, for the next rebuild to fill (takeSpareList)
     spareNbr_.swap(nbr);
     spareHistory_.swap(history);

@@ -35,6 +35,16 @@ void Foam::GreenSandFast<CloudType>::addWallFace
     }
     const bool planar = offPlane < 1e-9*size;
 
+    // Every corner turning the same way about the normal
+    bool convex = planar;
+    forAll(f, e)
+    {
+        const point& a = points[f[e]];
+        const point& b = points[f.nextLabel(e)];
+        const point& c = points[f.nextLabel(f.fcIndex(e))];
+        convex = convex && (((b - a) ^ (c - b)) & normal) > 0;
+    }
+
     wallPoints_.push_back(points);
     wallLocalFace_.push_back(f);
     wallNormal_.push_back(normal);
@@ -43,6 +53,7 @@ void Foam::GreenSandFast<CloudType>::addWallFace
     wallOffPlane_.push_back(offPlane);
     wallU_.push_back(Zero);
     wallPlanar_.push_back(planar);
+    wallConvex_.push_back(convex);
     wallFace_.push_back(facei);
     wallPatch_.push_back(patchi);
     wallCoefficientPatch_.push_back(patchi);
