@@ -34,6 +34,10 @@ ranges, each around the representative value of the chamber's file:
   muRpp  particleParticle/rollingResistance  0.1  0.3  0.5
   W      particleParticle/cohesionEnergy     0    0.05 0.1   [J/m^2]
   muRpw  particleWall/rollingResistance      0.05 0.2  0.4
+and, not swept unless named, the softened modulus of the clusters (does
+a test's answer depend on it? the chamber's pockets are converged from
+10 E on, validation/performance/README.md):
+  E      sandParticle/youngsModulus          5e6  1e7  5e7   [Pa]
 """
 import argparse
 import math
@@ -54,7 +58,10 @@ COEFFICIENTS = {
           'W [J/m^2]'),
     'muRpw': ('particleWall/rollingResistance', (0.05, 0.2, 0.4),
               'mu_r,p-w'),
+    # Not calibrated: whether a test answers to the softened modulus
+    'E': ('sandParticle/youngsModulus', (5e6, 1e7, 5e7), 'E [Pa]'),
 }
+CALIBRATED = ('muSpp', 'muRpp', 'W', 'muRpw')
 
 # Each case: its observables, each read from a postProcessing file of the
 # run: ('last', column) of its last data line, ('line', k, column) of its
@@ -238,7 +245,7 @@ def main():
         description='Sweep the green-sand coefficients over a calibration '
                     'case (see the docstring of this script).')
     ap.add_argument('-case', default='sandPile', choices=sorted(CASES))
-    ap.add_argument('-coefficients', default=','.join(COEFFICIENTS))
+    ap.add_argument('-coefficients', default=','.join(CALIBRATED))
     ap.add_argument('-jobs', type=int, default=os.cpu_count() or 1)
     ap.add_argument('-realisations', type=int, default=1,
                     help='runs a value, Allrun -seed 0..N-1 (default 1)')
