@@ -30,8 +30,10 @@ Description
         so no record is searched per pair; the wall faces are binned once
         and each particle keeps its candidate faces from the last rebuild;
         flat and sharp wall sites are classified as OpenFOAM's
-        PairCollision does and evaluated by greenSandWall, which also
-        touches the walls given by formula (analyticWalls);
+        PairCollision does (a face wholly behind a flat site's plane is
+        not worked out: its site would be that one's duplicate) and
+        evaluated by greenSandWall, which also touches the walls given
+        by formula (analyticWalls);
       - the parcels are tracked once through the mesh to their new
         positions (patch interactions, vents and processor transfers as
         before), without the force update KinematicParcel::move makes at
