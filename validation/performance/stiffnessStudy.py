@@ -20,7 +20,8 @@ runs the default chamber (run/disamatic, the air coupled) at E and at
 - the sand injected (the shot itself) and the sand the slot held back;
 - how dense the packed sand is: the mean bulk density of the chamber's
   300 densest cells at the end (sandBulkDensity);
-- the largest and the mean contact overlap over radius (overlap.dat);
+- the largest and the mean contact overlap over radius (overlap.dat),
+  and a step's largest: its median and 99th percentile over the steps;
 - the cost: the solver's CPU time (ExecutionTime) at the stiffer modulus
   over the softened one's, run for run.
 One chamber after the other, two shots at a time (Allrun). About 2
@@ -79,11 +80,15 @@ def densest_cells(work, run, count=300):
 
 
 def overlap(work, run):
+    """A run's largest and mean overlap over radius, and the median and
+    99th percentile over its steps with contacts of a step's largest."""
     r = D.rows(work, run, 'sandShot', 'overlap.dat')
     counted = [row for row in r if row[3] > 0]
     mean = (sum(row[2]*row[3] for row in counted)
             / max(sum(row[3] for row in counted), 1))
-    return max(row[1] for row in r), mean
+    steps = sorted(row[1] for row in counted) or [0.0]
+    return (max(row[1] for row in r), mean, steps[len(steps)//2],
+            steps[int(0.99*len(steps))])
 
 
 def stats(values):
@@ -164,6 +169,15 @@ def main():
             print('| %s overlap/radius | %.3f | %.3f | | |'
                   % (what, max(o[i] for o in res['E']['overlap']),
                      max(o[i] for o in res['stiff']['overlap'])))
+
+        def spread(side):
+            o = res[side]['overlap']
+            return '%.3f / %.3f-%.3f' % (
+                max(x[2] for x in o), min(x[3] for x in o),
+                max(x[3] for x in o))
+        print('| a step\'s largest overlap/radius: median / 99 %% of the '
+              'steps (range over the shots) | %s | %s | | |'
+              % (spread('E'), spread('stiff')))
         ratio = [b/a for a, b in zip(res['E']['cpu'], res['stiff']['cpu'])]
         print('| solver CPU time [s] | %.0f | %.0f | %.2f times | |'
               % (stats(res['E']['cpu'])[0], stats(res['stiff']['cpu'])[0],
