@@ -690,12 +690,7 @@ private:
         //  in reach, is a duplicate of that site (the distance of a point
         //  p of that plane or beyond from the site f obeys |f - p|^2 <=
         //  |pos - p|^2 - height^2 < r^2 - height^2, the exclusion)
-        bool behindFlatSite
-        (
-            const label w,
-            const point& pos,
-            const wallSites& sites
-        ) const;
+        bool behindFlatSite(const label w, const wallSites& sites) const;
 
         //- Particle i's wall contact sites on the mesh faces
         void classifyWallSites(const label i, wallSites& sites) const;

@@ -248,7 +248,6 @@ template<class CloudType>
 bool Foam::GreenSandFast<CloudType>::behindFlatSite
 (
     const label w,
-    const point& pos,
     const wallSites& sites
 ) const
 {
@@ -408,7 +407,7 @@ void Foam::GreenSandFast<CloudType>::classifyWallSites
             if (skipFacesBehindFlatSites_)
             {
                 ++facesClearOfBoundary_;
-                if (behindFlatSite(w, pos, sites))
+                if (behindFlatSite(w, sites))
                 {
                     ++facesBehindFlatSites_;
                     continue;
