@@ -2,14 +2,15 @@
 # License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
 """stiffnessStudy: does the chamber's result depend on the softened modulus?
 
-The chamber's clusters are softened (E = 5 MPa, constant/
-greenSandCoefficients) so that the collision sub-step is long; the impacts
-of the shot then overlap well beyond the few per cent of the radius that
-Hertz's law is written for (the solver's overlap monitor says how far).
-DEM practice accepts a softened modulus where the bulk result is shown
-insensitive to it (Lommen et al. 2014; Paulick et al. 2015). This study
-runs the default chamber (run/disamatic, the air coupled) at E and at
---factor times E (default 10), --seeds shots each of the vent settings
+The chamber's clusters are softened (E = 50 MPa, constant/
+greenSandCoefficients; the twins' 5 MPa) so that the collision sub-step is
+long; the impacts of the shot then overlap beyond the few per cent of the
+radius that Hertz's law is written for (the solver's overlap monitor says
+how far). DEM practice accepts a softened modulus where the bulk result
+is shown insensitive to it (Lommen et al. 2014; Paulick et al. 2015).
+This study runs the default chamber (run/disamatic, the air coupled) at
+its E and at --factor times E (default 10), --seeds shots each of the
+vent settings
 --vents (default 3), and reports
 - the pocket masses, their mean and shot-to-shot standard deviation at
   each modulus, and the change of the mean in standard errors of the
@@ -24,15 +25,14 @@ runs the default chamber (run/disamatic, the air coupled) at E and at
   and a step's largest: its median and 99th percentile over the steps;
 - the cost: the solver's CPU time (ExecutionTime) at the stiffer modulus
   over the softened one's, run for run.
-One chamber after the other, two shots at a time (Allrun). About 2
-minutes with the defaults on this machine (2026-12-21; 50 minutes on a
-slow day of the 180 us step).
+One chamber after the other, two shots at a time (Allrun). About 5
+minutes with --seeds 6 on this machine (50 and 500 MPa, 2026-12-24).
 
     validation/performance/stiffnessStudy.py [--factor 10] [--seeds 3]
         [--vents 3] [--base 1]
 
---base B runs the pair at B E and B factor E instead (e.g. --base 10:
-whether 10 E is converged against 100 E).
+--base B runs the pair at B E and B factor E instead (e.g. --base 0.1:
+the twins' 5 MPa against the chamber's 50 MPa).
 """
 import argparse
 import math

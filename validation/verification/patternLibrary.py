@@ -11,6 +11,7 @@ Each job is copied to the build folder and run by run/patternShot/Allrun
   disamaticVents): sand injected within 3 %, each pocket within 1.5 g
   (about three times a shot's scatter of 0.3-0.6 g, README); each pocket
   holds more than 5 g more with its own vent open (the README's finding).
+  The template's sand file is run/disamatic's, character for character.
 - ribShadow, two mirror-image pockets, a rib over one, pocket vents
   closed, beside its control without the rib (-size noRib): without the
   rib the pockets agree within 1 g (the chamber is symmetric; two shots'
@@ -87,6 +88,12 @@ def disamatic_table():
 
 def two_pockets():
     V.header('twoPockets: run/disamatic through the template')
+    sand = [open(os.path.join(V.ROOT, 'run', c, 'constant',
+                              'greenSandCoefficients')).read()
+            for c in ('patternShot', 'disamatic')]
+    V.require("the template's greenSandCoefficients is run/disamatic's",
+              sand[0] == sand[1], '' if sand[0] == sand[1] else
+              'run/patternShot/constant/greenSandCoefficients differs')
     out = run_job('twoPockets')
     check = open(os.path.join(out, 'mesh', 'log.checkMesh')).read()
     cells = int(re.search(r'cells:\s+(\d+)', check).group(1))
