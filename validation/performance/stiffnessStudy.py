@@ -10,8 +10,7 @@ how far). DEM practice accepts a softened modulus where the bulk result
 is shown insensitive to it (Lommen et al. 2014; Paulick et al. 2015).
 This study runs the default chamber (run/disamatic, the air coupled) at
 its E and at --factor times E (default 10), --seeds shots each of the
-vent settings
---vents (default 3), and reports
+vent settings --vents (default 3), and reports
 - the pocket masses, their mean and shot-to-shot standard deviation at
   each modulus, and the change of the mean in standard errors of the
   difference (the result is insensitive where that is within 2);
