@@ -14,12 +14,20 @@ sweeps/<case>/:
   ./sweep.py                         the sand pile, all four coefficients
   ./sweep.py -case ringShear         the ring shear test (or slump)
   ./sweep.py -case ringShearSchulze  the ring shear's Schulze procedure
+  ./sweep.py -case chamber -realisations 4
+                                     the chamber itself (../disamatic,
+                                     vent setting 3, coupled): its
+                                     pockets and the sand injected
   ./sweep.py -coefficients W,muRpp   some of them (names below)
   ./sweep.py -jobs 2                 runs at a time (default: the cores)
   ./sweep.py -realisations 4         each value poured/filled 4 times
                                      (Allrun -seed 0..3): means, their
                                      standard errors, a run's scatter
   ./sweep.py -realisations 4 -firstSeed 4   other fills (seeds 4..7)
+  ./sweep.py -set sandParticle/youngsModulus=5e7
+                                     every run with an entry of
+                                     constant/greenSandCoefficients set
+                                     (here the chamber's modulus)
 
 A test-size run is one realisation of a chaotic granular flow: another
 fill of the same sand (another seed) moves the pile's height by about
@@ -40,6 +48,7 @@ a test's answer depend on it? the chamber's pockets are converged from
   E      sandParticle/youngsModulus          5e6  1e7  5e7   [Pa]
 """
 import argparse
+import glob
 import math
 import os
 import shutil
@@ -73,6 +82,7 @@ PILE = 'postProcessing/lagrangian/sandCloud/pile/0/pileProfile.dat'
 LOCUS = 'postProcessing/lagrangian/sandCloud/shear/0/yieldLocus.dat'
 PRESHEAR = 'postProcessing/lagrangian/sandCloud/shear/0/preShear.dat'
 SLUMP = 'postProcessing/lagrangian/sandCloud/slump/0/pileProfile.dat'
+CHAMBER = 'runs/*/postProcessing/'
 CASES = {
     'sandPile': [
         ('height', PILE, ('last', 2), 'm'),
@@ -106,6 +116,16 @@ CASES = {
         ('frictionAngle', LOCUS, ('header', 'frictionAngle_deg'), 'deg'),
         ('cohesion', LOCUS, ('header', 'cohesion_Pa'), 'Pa'),
     ],
+    # the chamber itself (run/disamatic, setting 3, coupled): what the
+    # prediction answers to; Allrun writes the shot to runs/<its name>/
+    'chamber': [
+        ('upperPocket', CHAMBER + 'lagrangian/sandCloud/cavities/0/'
+         'cavityMass.dat', ('last', 1), 'kg'),
+        ('lowerPocket', CHAMBER + 'lagrangian/sandCloud/cavities/0/'
+         'cavityMass.dat', ('last', 3), 'kg'),
+        ('sandInjected', CHAMBER + 'sandShot/0/sandMass.dat',
+         ('last', 1), 'kg'),
+    ],
     'slump': [
         # the fill before the lift, and the spread early in the collapse
         # (the discrepancy study's observables, its studyDict)
@@ -123,6 +143,8 @@ CASES = {
 # options
 VARIANTS = {
     'ringShearSchulze': ('ringShear', ['-procedure', 'schulze']),
+    'chamber': (os.path.join('..', 'disamatic'),
+                ['-vents', '3', '-coupled', '-noReport']),
 }
 
 COEFFS_FILE = 'constant/greenSandCoefficients'
@@ -131,7 +153,7 @@ COEFFS_FILE = 'constant/greenSandCoefficients'
 def is_output(entry):
     if entry.startswith(('log.', 'processor')) or entry.endswith('.foam'):
         return True
-    if entry in ('postProcessing', 'sweeps'):
+    if entry in ('postProcessing', 'sweeps', 'runs', 'report'):
         return True
     try:
         return float(entry) != 0
@@ -139,15 +161,43 @@ def is_output(entry):
         return False
 
 
-def make_run(case, folder, entry, value):
+def make_run(case, folder, entry, value, fixed=()):
+    """The case copied to folder, with entry = value and each (entry,
+    value) of fixed set in its coefficients."""
     if os.path.exists(folder):
         shutil.rmtree(folder)
     src = os.path.join(HERE, case)
     shutil.copytree(src, folder, ignore=lambda d, e: [
         x for x in e if os.path.samefile(d, src) and is_output(x)])
-    subprocess.run(['foamDictionary', '-entry', entry, '-set', repr(value),
-                    os.path.join(folder, COEFFS_FILE)], check=True,
-                   stdout=subprocess.DEVNULL)
+    for e, v in list(fixed) + [(entry, repr(value))]:
+        subprocess.run(['foamDictionary', '-entry', e, '-set', v,
+                        os.path.join(folder, COEFFS_FILE)], check=True,
+                       stdout=subprocess.DEVNULL)
+
+
+def parse_fixed(case, settings, swept):
+    """-set ENTRY=VALUE: entries of the case's coefficients, each there
+    already (a misspelt one must not be added unread) and not swept."""
+    fixed = []
+    path = os.path.join(HERE, case, COEFFS_FILE)
+    for s in settings:
+        entry, sep, value = s.partition('=')
+        if not sep or not entry or not value:
+            raise SystemExit('sweep: -set wants ENTRY=VALUE, not %r' % s)
+        if entry in swept:
+            raise SystemExit('sweep: -set %s: that entry is swept' % entry)
+        if subprocess.run(['foamDictionary', '-entry', entry, '-value',
+                           path], stdout=subprocess.DEVNULL,
+                          stderr=subprocess.DEVNULL).returncode:
+            raise SystemExit('sweep: -set %s: no entry %s in %s'
+                             % (s, entry, path))
+        try:
+            float(value)
+        except ValueError:
+            raise SystemExit('sweep: -set %s: %r is not a number'
+                             % (s, value))
+        fixed.append((entry, value))
+    return fixed
 
 
 def read_value(folder, entry):
@@ -158,6 +208,12 @@ def read_value(folder, entry):
 
 
 def read_observable(path, how):
+    if '*' in path:
+        found = glob.glob(path)
+        if len(found) != 1:
+            raise SystemExit('sweep: %d files match %s, not one'
+                             % (len(found), path))
+        path = found[0]
     with open(path) as f:
         lines = [line.split() for line in f if line.strip()]
     data = [l for l in lines if not l[0].startswith('#')]
@@ -251,6 +307,10 @@ def main():
                     help='runs a value, Allrun -seed 0..N-1 (default 1)')
     ap.add_argument('-firstSeed', type=int, default=0,
                     help='the first realisation\'s seed (default 0)')
+    ap.add_argument('-set', action='append', default=[],
+                    metavar='ENTRY=VALUE',
+                    help='an entry of the case\'s greenSandCoefficients '
+                         'set in every run (repeatable)')
     ap.add_argument('-output', default=None,
                     help='folder of the runs and results (default '
                          'sweeps/<case>)')
@@ -267,6 +327,8 @@ def main():
                              % (c, ', '.join(COEFFICIENTS)))
     spec = CASES[args.case]
     case, options = VARIANTS.get(args.case, (args.case, []))
+    fixed = parse_fixed(case, args.set,
+                        [COEFFICIENTS[c][0] for c in coefs])
     out = os.path.abspath(args.output
                           or os.path.join(HERE, 'sweeps', args.case))
     os.makedirs(out, exist_ok=True)
@@ -281,7 +343,7 @@ def main():
         folders = []
         for k in range(args.firstSeed, args.firstSeed + nReal):
             f = folder if k == 0 else '%s-seed%d' % (folder, k)
-            make_run(case, f, entry, value)
+            make_run(case, f, entry, value, fixed)
             runs.append((f, k))
             folders.append(f)
         return folders
@@ -305,8 +367,8 @@ def main():
     run_all(runs, args.jobs, options)
 
     names = [n for n, _, _, _ in spec]
-    scale = {n: (1e3 if u == 'm' else 1) for n, _, _, u in spec}
-    unit = {n: ('mm' if u == 'm' else u) for n, _, _, u in spec}
+    scale = {n: {'m': 1e3, 'kg': 1e3}.get(u, 1) for n, _, _, u in spec}
+    unit = {n: {'m': 'mm', 'kg': 'g'}.get(u, u) for n, _, _, u in spec}
 
     def stats(folders):
         """Mean, standard error of the mean and variance of one run, for
@@ -323,8 +385,10 @@ def main():
         return out
 
     csv = ['coefficient,entry,value,seed,' + ','.join(names)]
-    md = ['# Sweep of %s (test size, %d realisation%s a value)'
-          % (args.case, nReal, 's' if nReal > 1 else ''), '',
+    md = ['# Sweep of %s (%s, %d realisation%s a value%s)'
+          % (args.case, 'its default size' if args.case == 'chamber'
+             else 'test size', nReal, 's' if nReal > 1 else '',
+             ''.join(', %s = %s' % f for f in fixed)), '',
           '| coefficient | value | ' + ' | '.join(
               '%s [%s]' % (n, unit[n]) for n in names) + ' |',
           '|---|---|' + '---|'*len(names)]
