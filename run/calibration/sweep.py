@@ -186,10 +186,10 @@ def parse_fixed(case, settings, swept):
             raise SystemExit('sweep: -set wants ENTRY=VALUE, not %r' % s)
         if entry in swept:
             raise SystemExit('sweep: -set %s: that entry is swept' % entry)
-        if subprocess.run(['foamDictionary', '-entry', entry, '-value',
-                           path], stdout=subprocess.DEVNULL,
-                          stderr=subprocess.DEVNULL).returncode:
-            raise SystemExit('sweep: -set %s: no entry %s in %s'
+        try:
+            read_value(os.path.join(HERE, case), entry)
+        except (subprocess.CalledProcessError, ValueError):
+            raise SystemExit('sweep: -set %s: no number %s in %s'
                              % (s, entry, path))
         try:
             float(value)
@@ -367,8 +367,9 @@ def main():
     run_all(runs, args.jobs, options)
 
     names = [n for n, _, _, _ in spec]
-    scale = {n: {'m': 1e3, 'kg': 1e3}.get(u, 1) for n, _, _, u in spec}
-    unit = {n: {'m': 'mm', 'kg': 'g'}.get(u, u) for n, _, _, u in spec}
+    shown = {'m': (1e3, 'mm'), 'kg': (1e3, 'g')}    # the tables' units
+    scale = {n: shown.get(u, (1, u))[0] for n, _, _, u in spec}
+    unit = {n: shown.get(u, (1, u))[1] for n, _, _, u in spec}
 
     def stats(folders):
         """Mean, standard error of the mean and variance of one run, for
