@@ -46,6 +46,33 @@ void Foam::RingShear<CloudType>::checkCoeffs() const
         bad("failureBlock", "must be positive");
     }
     if (interval_ < 1) bad("interval", "must be at least 1");
+    if (steadyLidTravel_ < 0)
+    {
+        bad("steadyLidTravel", "must not be negative");
+    }
+}
+
+
+template<class CloudType>
+void Foam::RingShear<CloudType>::checkSteady() const
+{
+    if (steadyLidTravel_ <= 0)
+    {
+        return;
+    }
+    forAll(stages_, i)
+    {
+        if (stageSteps_[i] > 0 && lidTravel(i) > steadyLidTravel_)
+        {
+            WarningInFunction
+                << "ringShear " << this->modelName() << ": the lid sank "
+                << lidTravel(i) << " m into the sample over stage " << i
+                << " (" << stages_[i].x() << ' ' << stages_[i].y()
+                << "), more than steadyLidTravel " << steadyLidTravel_
+                << " m: the sand was still compacting, not in steady flow;"
+                << " lengthen the shear before the stage" << endl;
+        }
+    }
 }
 
 
@@ -185,6 +212,22 @@ void Foam::RingShear<CloudType>::writeYieldLocus() const
         }
     }
 
+    if (toFailure)
+    {
+        // A Schulze test's pre-shears reach one steady state: their
+        // spread says how far they did
+        DynamicList<scalar> pre;
+        forAll(stages_, i)
+        {
+            if (stageSteps_[i] > 0) pre.append(tauSum_[i]/stageSteps_[i]);
+        }
+        if (pre.size())
+        {
+            Info<< "ringShear: pre-shear tau " << pre << " Pa, spread "
+                << 100*(max(pre) - min(pre))/average(pre)
+                << " % of their mean" << endl;
+        }
+    }
     const word kind(toFailure ? "failure points" : "stages");
     Info<< "ringShear: yield locus from " << sigma.size() << ' ' << kind
         << ": sigma " << sigma << " Pa, tau " << tau
@@ -206,18 +249,14 @@ void Foam::RingShear<CloudType>::writeYieldLocus() const
         << "# cohesion_Pa " << c << nl
         << (toFailure
             ? "# point start_s end_s sigma_Pa tau_Pa peak_s"
-            : "# stage start_s end_s sigma_Pa tau_Pa") << nl;
+            : "# stage start_s end_s sigma_Pa tau_Pa lidTravel_m") << nl;
     forAll(point, k)
     {
         const label i = point[k];
         const Vector2D<scalar>& w = toFailure ? failure_[i] : stages_[i];
         os  << i << ' ' << w.x() << ' ' << w.y() << ' ' << sigma[k] << ' '
             << tau[k];
-        if (toFailure)
-        {
-            os  << ' ' << peakTime_[i];
-        }
-        os  << nl;
+        os  << ' ' << (toFailure ? peakTime_[i] : lidTravel(i)) << nl;
     }
 
     if (toFailure)
@@ -226,7 +265,7 @@ void Foam::RingShear<CloudType>::writeYieldLocus() const
         pre()
             << "# ringShear " << this->modelName() << ": steady shear "
             << "stress of each pre-shear stage" << nl
-            << "# stage start_s end_s sigma_Pa tau_Pa" << nl;
+            << "# stage start_s end_s sigma_Pa tau_Pa lidTravel_m" << nl;
         forAll(stages_, i)
         {
             if (stageSteps_[i] > 0)
@@ -234,7 +273,7 @@ void Foam::RingShear<CloudType>::writeYieldLocus() const
                 pre()
                     << i << ' ' << stages_[i].x() << ' ' << stages_[i].y()
                     << ' ' << sigmaSum_[i]/stageSteps_[i] << ' '
-                    << tauSum_[i]/stageSteps_[i] << nl;
+                    << tauSum_[i]/stageSteps_[i] << ' ' << lidTravel(i) << nl;
             }
         }
     }
@@ -274,11 +313,17 @@ Foam::RingShear<CloudType>::RingShear
       ? this->coeffDict().template get<scalar>("failureBlock")
       : 0
     ),
+    steadyLidTravel_
+    (
+        this->coeffDict().template getOrDefault<scalar>("steadyLidTravel", 0)
+    ),
     interval_(this->coeffDict().template getOrDefault<label>("interval", 10)),
     stepsSinceLine_(0),
     sigmaSum_(stages_.size(), Zero),
     tauSum_(stages_.size(), Zero),
     stageSteps_(stages_.size(), Zero),
+    lidStart_(stages_.size(), Zero),
+    lidEnd_(stages_.size(), Zero),
     blockSigmaSum_(failure_.size(), Zero),
     blockTauSum_(failure_.size(), Zero),
     blockSteps_(failure_.size(), Zero),
@@ -301,6 +346,21 @@ Foam::RingShear<CloudType>::RingShear
         tauSum_ = scalarList(stages_.size(), Zero);
         stageSteps_ = scalarList(stages_.size(), Zero);
     }
+    auto readLid = [this](const word& key, scalarList& lid)
+    {
+        scalarList stored;
+        this->getModelProperty(key, stored);
+        forAll(lid, i)
+        {
+            // A run written without them: a stage begun has no travel
+            lid[i] =
+                stored.size() == lid.size() ? stored[i]
+              : stageSteps_[i] > 0 ? std::numeric_limits<scalar>::quiet_NaN()
+              : 0;
+        }
+    };
+    readLid("lidStart", lidStart_);
+    readLid("lidEnd", lidEnd_);
     const wordList failureState
     ({
         "blockSigmaSum", "blockTauSum", "blockSteps", "blockIndex",
@@ -335,11 +395,14 @@ Foam::RingShear<CloudType>::RingShear(const RingShear<CloudType>& rs)
     stages_(rs.stages_),
     failure_(rs.failure_),
     failureBlock_(rs.failureBlock_),
+    steadyLidTravel_(rs.steadyLidTravel_),
     interval_(rs.interval_),
     stepsSinceLine_(0),
     sigmaSum_(rs.sigmaSum_),
     tauSum_(rs.tauSum_),
     stageSteps_(rs.stageSteps_),
+    lidStart_(rs.lidStart_),
+    lidEnd_(rs.lidEnd_),
     blockSigmaSum_(rs.blockSigmaSum_),
     blockTauSum_(rs.blockTauSum_),
     blockSteps_(rs.blockSteps_),
@@ -372,10 +435,17 @@ void Foam::RingShear<CloudType>::postEvolve()
     const scalar tau =
         3*mag(l.torque)/(2*pi*(pow3(outerRadius_) - pow3(innerRadius_)));
 
+    // The lid's displacement along its normal, into the sample
+    const scalar lid = walls_->walls()[lid_].displacement(t);
     forAll(stages_, i)
     {
         if (t > stages_[i].x() && t <= stages_[i].y())
         {
+            if (stageSteps_[i] == 0)
+            {
+                lidStart_[i] = lid;
+            }
+            lidEnd_[i] = lid;
             sigmaSum_[i] += sigma;
             tauSum_[i] += tau;
             stageSteps_[i] += 1;
@@ -384,6 +454,8 @@ void Foam::RingShear<CloudType>::postEvolve()
     this->setModelProperty("sigmaSum", sigmaSum_);
     this->setModelProperty("tauSum", tauSum_);
     this->setModelProperty("stageSteps", stageSteps_);
+    this->setModelProperty("lidStart", lidStart_);
+    this->setModelProperty("lidEnd", lidEnd_);
     if (failure_.size())
     {
         addToFailure(t, sigma, tau);
@@ -422,6 +494,7 @@ void Foam::RingShear<CloudType>::postEvolve()
 
     if (last)
     {
+        checkSteady();
         writeYieldLocus();
     }
 

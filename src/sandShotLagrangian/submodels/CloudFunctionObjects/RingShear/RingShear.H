@@ -17,7 +17,10 @@ Description
     - shear stress   tau = 3 |T|/(2 pi (Ro^3 - Ri^3)), T the torque of the
       sand on the lid about its axis (tau uniform over the annulus);
     - for each stage (a time window (start end) after the shear has become
-      steady at one normal load) the means of sigma and tau;
+      steady at one normal load) the means of sigma and tau, and how far
+      the lid sank into the sample over it: a sample still compacting is
+      not in steady flow, and with steadyLidTravel given a stage whose lid
+      sank further is warned of;
     - optionally, for each failure window (a shear to failure after a
       pre-shear, as a Schulze tester measures a yield locus: ASTM D6773),
       the peak of tau: the largest mean over consecutive blocks of
@@ -30,7 +33,8 @@ Description
     (t, sigma, tau; every interval steps) and, at the end, yieldLocus.dat
     (a line a point of the locus, the fit in the header) and, with failure
     windows, preShear.dat (the stages' steady means: a Schulze test's
-    pre-shear points, which should agree with each other); the last
+    pre-shear points, which should agree with each other); the stages'
+    lid travel is the last column of both; the last
     `ringShear:` line of the log is the run's summary. A peak in a window's
     last block is flagged: the sand had not failed yet. The sums are kept
     for restarts.
@@ -50,6 +54,8 @@ Usage
             stages      ((0.3 0.5) (0.7 0.9) (1.1 1.3));  // [s]
             failure     ((0.5 0.7) (0.9 1.1));  // optional [s]
             failureBlock 0.05;          // [s] with failure
+            steadyLidTravel 0.5e-3;     // optional [m]: a stage whose
+                                        // lid sinks further is not steady
             interval    10;             // optional: steps between lines
         }
     }
@@ -94,6 +100,10 @@ class RingShear
         List<Vector2D<scalar>> failure_;
         scalar failureBlock_;
 
+        //- The lid's travel into the sample over a stage above which the
+        //  stage is warned of as not steady (0: no check) [m]
+        scalar steadyLidTravel_;
+
         label interval_;
         label stepsSinceLine_;
 
@@ -101,6 +111,11 @@ class RingShear
         scalarList sigmaSum_;
         scalarList tauSum_;
         scalarList stageSteps_;
+
+        //- The lid's displacement (into the sample) at each stage's first
+        //  and last step [m]
+        scalarList lidStart_;
+        scalarList lidEnd_;
 
         //- Each failure window: the current block's sums and steps, its
         //  index, and the peak block's sigma and tau and end time
@@ -128,6 +143,15 @@ class RingShear
 
         //- Add a step's sigma and tau to the failure windows' blocks
         void addToFailure(const scalar t, const scalar sigma, const scalar tau);
+
+        //- The lid's travel into the sample over stage i [m]
+        scalar lidTravel(const label i) const
+        {
+            return lidEnd_[i] - lidStart_[i];
+        }
+
+        //- Warn of the stages whose lid sank more than steadyLidTravel
+        void checkSteady() const;
 
         //- Fit the yield locus, write and report it
         void writeYieldLocus() const;
