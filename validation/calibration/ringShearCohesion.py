@@ -14,6 +14,9 @@ energies W = 0, 0.25 and 0.5 J/m^2, two fills each (SEEDS; 6 runs, about
   the first) it is within the scatter at this size (+6 Pa, 0.3 stage
   scatters; 0 to 0.125 to 0.25 gave +16 and +62 Pa, 0.4 and 1.4 of its
   45 Pa: run/calibration/README.md);
+- every pre-shear is steady flow: over its averaged half the lid sinks
+  into the sample by less than the case's steadyLidTravel (an eighth of
+  a cluster; at most 0.29 mm of its 0.5 in the runs of 2026-12-24);
 - the rise against Rumpf's tensile strength of a bed of bonded spheres
   (Rumpf, Chem. Ing. Tech. 30, 1958), sigma_t = 9/8 (1 - eps)/eps F/d^2
   with the pull-off force F = 3/2 pi R* W of the law's constant cohesion
@@ -47,6 +50,7 @@ import directions as D
 import verification as V
 
 LOCUS = 'postProcessing/lagrangian/sandCloud/shear/%s/yieldLocus.dat'
+PRESHEAR = 'postProcessing/lagrangian/sandCloud/shear/%s/preShear.dat'
 # [J/m^2]: two cohesive sands, the case's W (0.05) five and ten times
 # over, where the rise over W 0 is several stage scatters (+78 and +84 Pa)
 W_VALUES = (0, 0.25, 0.5)
@@ -104,9 +108,10 @@ def fit(points):
     return mt - slope*ms, math.degrees(math.atan(slope))
 
 
-def analyse(loci, folder):
+def analyse(loci, folder, travel):
     """The checks on the failure points loci[w][f] = [(sigma, tau), ...]
-    of each W and fill; folder: a run, for the case's sizes."""
+    of each W and fill and on the lid's travel over each pre-shear
+    (travel: [m], all runs); folder: a run, for the case's sizes."""
     # The stage scatter: a failure point's standard deviation between two
     # fills of the same sand, pooled over the loads and the W
     diffs = [a[1] - b[1] for fills in loci for a, b in zip(*fills)]
@@ -146,8 +151,14 @@ def analyse(loci, folder):
               % (W_VALUES[k - 1], W_VALUES[k], common[k] - common[k - 1],
                  (common[k] - common[k - 1])/scatter))
 
-    # Rumpf: the clusters' pull-off force and the bed's porosity
+    # Steady pre-shears: the case's steadyLidTravel is clusterDiameter/8
     d = value(folder, 'system/shearParameters', 'clusterDiameter')
+    print('lid travel over the pre-shears\' averaged halves: %s mm'
+          % ' '.join('%.2f' % (1e3*t) for t in travel))
+    V.bound('largest lid travel over a pre-shear, over steadyLidTravel',
+            max(travel)/(d/8), upper=1)
+
+    # Rumpf: the clusters' pull-off force and the bed's porosity
     eps = 1 - (value(folder, COEFFS, 'bulkDensity')
                / value(folder, COEFFS, 'clusterDensity'))
     for k in range(1, len(W_VALUES)):
@@ -171,17 +182,19 @@ def main():
             for f, seed in zip(fills, SEEDS)]
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
         starts = list(pool.map(lambda job: run(*job), jobs))
-    loci, k = [], 0
+    loci, travel, k = [], [], 0
     for fills in folders:
         loci.append([])
         for folder in fills:
             rows = D.data_lines(os.path.join(folder, LOCUS % starts[k]))
+            travel += [r[5] for r in
+                       D.data_lines(os.path.join(folder, PRESHEAR % starts[k]))]
             k += 1
             loci[-1].append([(r[3], r[4]) for r in rows])
             if len(loci[-1][-1]) != 3:
                 raise SystemExit('%s: %d failure points, not 3'
                                  % (folder, len(loci[-1][-1])))
-    analyse(loci, folders[0][0])
+    analyse(loci, folders[0][0], travel)
 
 
 if __name__ == '__main__':
