@@ -34,7 +34,8 @@ Description
     (a line a point of the locus, the fit in the header) and, with failure
     windows, preShear.dat (the stages' steady means: a Schulze test's
     pre-shear points, which should agree with each other); the stages'
-    lid travel is the last column of both; the last
+    lid travel is the last column of preShear.dat, and of yieldLocus.dat
+    without failure windows; the last
     `ringShear:` line of the log is the run's summary. A peak in a window's
     last block is flagged: the sand had not failed yet. The sums are kept
     for restarts.
