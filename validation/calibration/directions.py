@@ -15,6 +15,12 @@ import verification as V  # noqa: E402
 
 CASES = os.path.join(V.ROOT, 'run', 'calibration')
 COEFFS = 'constant/greenSandCoefficients'
+# The suite's ring shear modulus: the case carries the chamber's 50 MPa,
+# where the test converges in the modulus; the suite's checks of its
+# directions and cohesion run at 5 MPa, where they were measured and where
+# a run costs 4.6 times less (run/calibration/README.md, the softened
+# modulus)
+RING_SHEAR_MODULUS = ('sandParticle/youngsModulus', 5e6)
 
 
 def clone(case, check, name, settings=()):

@@ -2,10 +2,11 @@
 # License: GPL-3.0-or-later (LICENSE), as OpenFOAM, from which it derives
 """ringShearCohesion: the ring shear test's cohesion rises with W.
 
-Runs run/calibration/ringShear's Schulze procedure (test size; pre-shear
-at 1000 Pa, shear to failure at 250, 500 and 750 Pa) at three surface
-energies W = 0, 0.25 and 0.5 J/m^2, two fills each (SEEDS; 6 runs, about
-15 minutes on 2 cores), and checks:
+Runs run/calibration/ringShear's Schulze procedure (test size, at 5 MPa:
+directions.RING_SHEAR_MODULUS; pre-shear at 1000 Pa, shear to failure at
+250, 500 and 750 Pa) at three surface energies W = 0, 0.25 and 0.5
+J/m^2, two fills each (SEEDS; 6 runs, about 15 minutes on 2 cores), and
+checks:
 - the cohesion intercept of each cohesive sand is above the cohesionless
   one's by more than the stage scatter: the standard deviation of a
   failure point between the two fills of the same sand, pooled over the 9
@@ -176,7 +177,8 @@ def analyse(loci, folder, travel):
 def main():
     folders = [[D.clone('ringShear', 'ringShearCohesion',
                         'W%g-seed%d' % (w, seed),
-                        [('particleParticle/cohesionEnergy', 0)])
+                        [('particleParticle/cohesionEnergy', 0),
+                         D.RING_SHEAR_MODULUS])
                 for seed in SEEDS] for w in W_VALUES]
     jobs = [(f, w, seed) for w, fills in zip(W_VALUES, folders)
             for f, seed in zip(fills, SEEDS)]

@@ -5,7 +5,7 @@ the directions physics demands (issue 5, section 3), and its tester obeys
 the laws it is built on.
 
 Shears run/calibration/ringShear (test size: 1176 clusters of 4 mm, three
-stages at 250, 500 and 1000 Pa) with the static friction low and high, the
+stages at 250, 500 and 1000 Pa; at 5 MPa, directions.RING_SHEAR_MODULUS) with the static friction low and high, the
 others at the case's values, and checks:
 - more static friction (mu_s,p-p 0.1 against 0.9) gives a higher steady
   shear stress: the mean tau/sigma of stages 2 and 3 (where the servo holds
@@ -120,7 +120,7 @@ def main():
             for seed in SEEDS:
                 folders.append(D.clone('ringShear', 'ringShearDirections',
                                        '%s-%g-seed%d' % (key, v, seed),
-                                       [(entry, v)]))
+                                       [(entry, v), D.RING_SHEAR_MODULUS]))
                 options.append(['-seed', str(seed)])
     D.run_all(folders, 'ringShearDirections', options=options)
 
