@@ -27,7 +27,9 @@ sweeps/<case>/:
   ./sweep.py -set sandParticle/youngsModulus=5e7
                                      every run with an entry of
                                      constant/greenSandCoefficients set
-                                     (here the chamber's modulus)
+                                     (here the pile at the chamber's
+                                     modulus, as the ring shear's case
+                                     is)
 
 A test-size run is one realisation of a chaotic granular flow: another
 fill of the same sand (another seed) moves the pile's height by about
