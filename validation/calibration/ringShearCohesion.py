@@ -5,7 +5,7 @@
 Runs run/calibration/ringShear's Schulze procedure (test size, at 5 MPa:
 directions.RING_SHEAR_MODULUS; pre-shear at 1000 Pa, shear to failure at
 250, 500 and 750 Pa) at three surface energies W = 0, 0.25 and 0.5
-J/m^2, two fills each (SEEDS; 6 runs, about 15 minutes on 2 cores), and
+J/m^2, two fills each (SEEDS; 6 runs, about 14 minutes on 2 cores), and
 checks:
 - the cohesion intercept of each cohesive sand is above the cohesionless
   one's by more than the stage scatter: the standard deviation of a
