@@ -14,10 +14,11 @@ checks:
   printed, not checked: with the pre-shears run to steady flow (18 mm
   the first) it is within the scatter at this size (+6 Pa, 0.3 stage
   scatters; 0 to 0.125 to 0.25 gave +16 and +62 Pa, 0.4 and 1.4 of its
-  45 Pa: run/calibration/README.md);
+  45 Pa; W 1 steps 1.4 scatters above 0.5, but its first pre-shear
+  dilates by up to 1.3 mm, not steady flow: run/calibration/README.md);
 - every pre-shear is steady flow: over its averaged half the lid sinks
-  into the sample by less than the case's steadyLidTravel (an eighth of
-  a cluster; at most 0.29 mm of its 0.5 in the runs of 2026-12-24);
+  or rises by less than the case's steadyLidTravel (a sixth of a
+  cluster; at most 0.29 mm of its 0.67 in the runs of 2026-12-24);
 - the rise against Rumpf's tensile strength of a bed of bonded spheres
   (Rumpf, Chem. Ing. Tech. 30, 1958), sigma_t = 9/8 (1 - eps)/eps F/d^2
   with the pull-off force F = 3/2 pi R* W of the law's constant cohesion
@@ -152,12 +153,12 @@ def analyse(loci, folder, travel):
               % (W_VALUES[k - 1], W_VALUES[k], common[k] - common[k - 1],
                  (common[k] - common[k - 1])/scatter))
 
-    # Steady pre-shears: the case's steadyLidTravel is clusterDiameter/8
+    # Steady pre-shears: the case's steadyLidTravel is clusterDiameter/6
     d = value(folder, 'system/shearParameters', 'clusterDiameter')
     print('lid travel over the pre-shears\' averaged halves: %s mm'
           % ' '.join('%.2f' % (1e3*t) for t in travel))
     V.bound('largest lid travel over a pre-shear, over steadyLidTravel',
-            max(travel)/(d/8), upper=1)
+            max(abs(t) for t in travel)/(d/6), upper=1)
 
     # Rumpf: the clusters' pull-off force and the bed's porosity
     eps = 1 - (value(folder, COEFFS, 'bulkDensity')

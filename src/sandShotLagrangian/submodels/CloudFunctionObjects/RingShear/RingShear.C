@@ -62,14 +62,21 @@ void Foam::RingShear<CloudType>::checkSteady() const
     }
     forAll(stages_, i)
     {
-        if (stageSteps_[i] > 0 && lidTravel(i) > steadyLidTravel_)
+        // Either way is unsteady: a sample that sinks is still compacting,
+        // one that rises still dilating (a cohesive sand loosening to its
+        // steady density)
+        const scalar travel = lidTravel(i);
+        if (stageSteps_[i] > 0 && mag(travel) > steadyLidTravel_)
         {
             WarningInFunction
-                << "ringShear " << this->modelName() << ": the lid sank "
-                << lidTravel(i) << " m into the sample over stage " << i
+                << "ringShear " << this->modelName() << ": the lid "
+                << (travel > 0 ? "sank " : "rose ") << mag(travel)
+                << " m over stage " << i
                 << " (" << stages_[i].x() << ' ' << stages_[i].y()
                 << "), more than steadyLidTravel " << steadyLidTravel_
-                << " m: the sand was still compacting, not in steady flow;"
+                << " m: the sand was still "
+                << (travel > 0 ? "compacting" : "dilating")
+                << ", not in steady flow;"
                 << " lengthen the shear before the stage" << endl;
         }
     }

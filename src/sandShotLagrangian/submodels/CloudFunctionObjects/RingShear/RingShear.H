@@ -19,8 +19,8 @@ Description
     - for each stage (a time window (start end) after the shear has become
       steady at one normal load) the means of sigma and tau, and how far
       the lid sank into the sample over it: a sample still compacting is
-      not in steady flow, and with steadyLidTravel given a stage whose lid
-      sank further is warned of;
+      not in steady flow (nor one still dilating), and with steadyLidTravel
+      given a stage whose lid sank or rose further is warned of;
     - optionally, for each failure window (a shear to failure after a
       pre-shear, as a Schulze tester measures a yield locus: ASTM D6773),
       the peak of tau: the largest mean over consecutive blocks of
@@ -56,7 +56,8 @@ Usage
             failure     ((0.5 0.7) (0.9 1.1));  // optional [s]
             failureBlock 0.05;          // [s] with failure
             steadyLidTravel 0.5e-3;     // optional [m]: a stage whose
-                                        // lid sinks further is not steady
+                                        // lid sinks or rises further is
+                                        // not steady
             interval    10;             // optional: steps between lines
         }
     }
@@ -151,7 +152,7 @@ class RingShear
             return lidEnd_[i] - lidStart_[i];
         }
 
-        //- Warn of the stages whose lid sank more than steadyLidTravel
+        //- Warn of the stages whose lid moved more than steadyLidTravel
         void checkSteady() const;
 
         //- Fit the yield locus, write and report it
