@@ -54,6 +54,7 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     wallBinsX_(0),
     wallBinsY_(0),
     wallBinsZ_(0),
+    wallBinRun_(0),
     wallBinsBuilt_(false),
     nReal_(0),
     uniformPairs_(false),
@@ -111,6 +112,7 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     CollisionModel<CloudType>(cm),
     pair_(cm.pair_),
     wall_(cm.wall_),
+    wallBinRun_(0),
     tetTransforms_(cm.owner().mesh(), false)
 {
     NotImplemented;

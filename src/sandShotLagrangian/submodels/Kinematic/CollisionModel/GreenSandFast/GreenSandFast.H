@@ -293,7 +293,14 @@ private:
             scalar wallBinSize_;
             point wallBinOrigin_;
             label wallBinsX_, wallBinsY_, wallBinsZ_;
-            std::unordered_map<label, labelList> wallBinFaces_;
+
+            //- The faces in reach of each bin that has any, end to end
+            //  (wallBinStart_: a bin's run), the bin's run found by its
+            //  number (open-addressed: std::unordered_map's modulo was
+            //  1.5 % of a flowing column's samples)
+            identityTable wallBinRun_;
+            std::vector<label> wallBinStart_;
+            std::vector<label> wallBinFaces_;
 
             //- Per binned face (the bins hold indices into these): its
             //  points (and the face over them), unit normal, centre, the

@@ -951,15 +951,14 @@ void Foam::GreenSandFast<CloudType>::listWallCandidates()
     for (label i = 0; i < nReal_; ++i)
     {
         const label bin = wallBin(toFoam(xBuild_[i]));
-        const auto iter =
-            bin < 0 ? wallBinFaces_.end() : wallBinFaces_.find(bin);
-        if (iter != wallBinFaces_.end())
+        const label run = bin < 0 ? -1 : wallBinRun_.find(uint64_t(bin));
+        if (run >= 0)
         {
             wallCandidates_.insert
             (
                 wallCandidates_.end(),
-                iter->second.begin(),
-                iter->second.end()
+                wallBinFaces_.begin() + wallBinStart_[run],
+                wallBinFaces_.begin() + wallBinStart_[run + 1]
             );
         }
         wallCandidateStart_[i + 1] = label(wallCandidates_.size());

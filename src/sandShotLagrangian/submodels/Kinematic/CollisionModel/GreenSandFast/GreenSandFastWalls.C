@@ -175,9 +175,22 @@ void Foam::GreenSandFast<CloudType>::buildWallBins()
         }
     }
 
-    for (auto& bin : bins)
+    // Each bin's faces in the order they were binned (the candidates'
+    // order, which the sites' classification follows)
+    wallBinRun_ = identityTable(label(bins.size()));
+    wallBinStart_.assign(1, 0);
+    wallBinFaces_.clear();
+    for (const auto& bin : bins)
     {
-        wallBinFaces_[bin.first].transfer(bin.second);
+        wallBinRun_.insert
+        (
+            uint64_t(bin.first), label(wallBinStart_.size()) - 1
+        );
+        wallBinFaces_.insert
+        (
+            wallBinFaces_.end(), bin.second.begin(), bin.second.end()
+        );
+        wallBinStart_.push_back(label(wallBinFaces_.size()));
     }
     wallBinsBuilt_ = true;
 
