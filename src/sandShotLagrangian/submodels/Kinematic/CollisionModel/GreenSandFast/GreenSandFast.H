@@ -195,7 +195,8 @@ private:
     //- Rows by particle identity, open-addressed: a rebuild after
     //  particles crossed processors (or were injected) finds each entry's
     //  last row once; std::unordered_map's node a particle took 5 % of a
-    //  2-rank flowing column's samples in malloc and free
+    //  2-rank flowing column's samples in malloc and free. Also the wall
+    //  bins' runs by bin number
     class identityTable
     {
         std::vector<uint64_t> keys_;
