@@ -8,6 +8,7 @@
 #include "ventPressureFvPatchScalarField.H"
 #include "extrapolatedCalculatedFvPatchFields.H"
 #include "ShotSlotInjection.H"
+#include "rankReductions.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -389,7 +390,7 @@ Foam::scalar Foam::airPhase::maxGaugePressure() const
     {
         return 0;
     }
-    return rhoInf_.value()*gMax(p_->primitiveField());
+    return rhoInf_.value()*rankReductions::max(max(p_->primitiveField()));
 }
 
 
@@ -404,7 +405,8 @@ Foam::scalar Foam::airPhase::CourantNumber() const
         fvc::surfaceSum(mag(phi_()))().primitiveField()
     );
     return
-        0.5*gMax(sumPhi/mesh_.V().field())*mesh_.time().deltaTValue();
+        0.5*rankReductions::max(max(sumPhi/mesh_.V().field()))
+       *mesh_.time().deltaTValue();
 }
 
 

@@ -6,6 +6,7 @@
 #include "sandShotReport.H"
 #include "VentInteraction.H"
 #include "shotColumn.H"
+#include "rankReductions.H"
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -198,7 +199,7 @@ void Foam::sandShotReport::write()
     const contactOverlap::sample overlap = contactOverlap::New(cloud_).take();
 
     Info<< "progress: t = " << runTime.timeName()
-        << " s, particles = " << returnReduce(cloud_.size(), sumOp<label>())
+        << " s, particles = " << rankReductions::sum(cloud_.size())
         << ", sand injected = " << injected
         << " kg, in domain = " << inDomain
         << " kg, retained = " << retained
@@ -271,7 +272,7 @@ void Foam::sandShotReport::write()
                     }
                 }
             }
-            reduce(mach, maxOp<scalar>());
+            mach = rankReductions::max(mach);
         }
         maxPressureRatio_ = max(maxPressureRatio_, ratio);
         maxVentMach_ = max(maxVentMach_, mach);

@@ -6,7 +6,7 @@
 #include "contactOverlap.H"
 #include "Time.H"
 #include "dictionary.H"
-#include "PstreamReduceOps.H"
+#include "rankReductions.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -74,9 +74,14 @@ void Foam::contactOverlap::readWarningRatio(const dictionary& dict)
 Foam::contactOverlap::sample Foam::contactOverlap::take()
 {
     sample s{max_, sum_, count_};
-    reduce(s.max, maxOp<scalar>());
-    reduce(sum_, sumOp<scalar>());
-    reduce(s.contacts, sumOp<label>());
+    if (Pstream::parRun())
+    {
+        s.max = rankReductions::max(s.max);
+        vector2D sumAndCount(sum_, count_);
+        reduce(sumAndCount, sumOp<vector2D>());
+        sum_ = sumAndCount.x();
+        s.contacts = label(sumAndCount.y());
+    }
     s.mean = s.contacts > 0 ? sum_/s.contacts : 0;
 
     max_ = 0;

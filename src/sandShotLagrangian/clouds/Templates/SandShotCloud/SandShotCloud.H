@@ -147,13 +147,30 @@ public:
             infoTimeIndex_ = this->db().time().timeIndex();
             infoParcels_ = this->size();
 
-            reduce(linearMomentum, sumOp<vector>());
-            reduce(linearKineticEnergy, sumOp<scalar>());
-            reduce(particles, sumOp<scalar>());
-            reduce(mass, sumOp<scalar>());
-            reduce(rotationalKineticEnergy, sumOp<scalar>());
-
-            const label nTotParcel = returnReduce(this->size(), sumOp<label>());
+            // In pairs: a vector2D's sum is one of MPI's allreduces, a
+            // vector's or a label's a gather and a scatter
+            label nTotParcel = this->size();
+            if (Pstream::parRun())
+            {
+                vector2D sums[4] =
+                {
+                    {linearMomentum.x(), linearMomentum.y()},
+                    {linearMomentum.z(), scalar(nTotParcel)},
+                    {linearKineticEnergy, particles},
+                    {mass, rotationalKineticEnergy}
+                };
+                for (vector2D& pair : sums)
+                {
+                    reduce(pair, sumOp<vector2D>());
+                }
+                linearMomentum =
+                    vector(sums[0].x(), sums[0].y(), sums[1].x());
+                nTotParcel = label(sums[1].y());
+                linearKineticEnergy = sums[2].x();
+                particles = sums[2].y();
+                mass = sums[3].x();
+                rotationalKineticEnergy = sums[3].y();
+            }
 
             Info<< "Cloud: " << this->name() << nl
                 << "    Current number of parcels       = " << nTotParcel << nl

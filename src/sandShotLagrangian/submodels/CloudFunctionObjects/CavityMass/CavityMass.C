@@ -165,7 +165,11 @@ Foam::boolList Foam::CavityMass<CloudType>::inside
 
 
 template<class CloudType>
-Foam::scalarList Foam::CavityMass<CloudType>::unfilled() const
+void Foam::CavityMass<CloudType>::localUnfilled
+(
+    scalarList& volume,
+    scalarList& unfilled
+) const
 {
     const fvMesh& mesh = this->owner().mesh();
 
@@ -173,8 +177,8 @@ Foam::scalarList Foam::CavityMass<CloudType>::unfilled() const
     const tmp<volScalarField> ttheta(this->owner().theta());
     const scalarField& theta = ttheta().primitiveField();
 
-    scalarList fraction(names_.size(), Zero);
-    scalarList volume(names_.size(), Zero);
+    unfilled = scalarList(names_.size(), Zero);
+    volume = scalarList(names_.size(), Zero);
     forAll(cavityCells_, i)
     {
         for (const label celli : cavityCells_[i])
@@ -183,21 +187,10 @@ Foam::scalarList Foam::CavityMass<CloudType>::unfilled() const
             volume[i] += V;
             if (theta[celli] < unfilledThreshold_*packedSolidFraction_)
             {
-                fraction[i] += V;
+                unfilled[i] += V;
             }
         }
     }
-    Pstream::listCombineGather(fraction, plusEqOp<scalar>());
-    Pstream::listCombineScatter(fraction);
-    Pstream::listCombineGather(volume, plusEqOp<scalar>());
-    Pstream::listCombineScatter(volume);
-    forAll(fraction, i)
-    {
-        // A cavity smaller than a cell holds no cell centre: its fill
-        // alone says whether it filled
-        fraction[i] = volume[i] > 0 ? fraction[i]/volume[i] : 0;
-    }
-    return fraction;
 }
 
 
@@ -313,7 +306,7 @@ Foam::CavityMass<CloudType>::CavityMass(const CavityMass<CloudType>& cm)
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::scalarList Foam::CavityMass<CloudType>::masses() const
+Foam::scalarList Foam::CavityMass<CloudType>::localMasses() const
 {
     scalarList mass(boxes_.size(), Zero);
     const label n = this->owner().size();
@@ -337,6 +330,14 @@ Foam::scalarList Foam::CavityMass<CloudType>::masses() const
             }
         }
     }
+    return mass;
+}
+
+
+template<class CloudType>
+Foam::scalarList Foam::CavityMass<CloudType>::masses() const
+{
+    scalarList mass(localMasses());
     Pstream::listCombineGather(mass, plusEqOp<scalar>());
     Pstream::listCombineScatter(mass);
     return mass;
@@ -346,8 +347,25 @@ Foam::scalarList Foam::CavityMass<CloudType>::masses() const
 template<class CloudType>
 void Foam::CavityMass<CloudType>::postEvolve()
 {
-    const scalarList mass(masses());
-    lastUnfilled_ = unfilled();
+    // The masses, the cavities' air volumes and their unfilled parts in one
+    // gather and scatter over the processors
+    const label nCavities = names_.size();
+    scalarList volume, unfilled;
+    localUnfilled(volume, unfilled);
+    scalarList all(localMasses());
+    all.append(volume);
+    all.append(unfilled);
+    Pstream::listCombineGather(all, plusEqOp<scalar>());
+    Pstream::listCombineScatter(all);
+    const scalarList mass(SubList<scalar>(all, nCavities));
+    lastUnfilled_.setSize(nCavities);
+    forAll(lastUnfilled_, i)
+    {
+        // A cavity smaller than a cell holds no cell centre: its fill
+        // alone says whether it filled
+        const scalar V = all[nCavities + i];
+        lastUnfilled_[i] = V > 0 ? all[2*nCavities + i]/V : 0;
+    }
     const scalar rhoSand = this->owner().constProps().rho0();
     const scalar t = this->owner().time().value();
 

@@ -108,8 +108,12 @@ class CavityMass
         //- Does cavity i hold each of the points?
         boolList inside(const label i, const pointField& points) const;
 
-        //- The unfilled fraction of each cavity's volume now
-        scalarList unfilled() const;
+        //- This processor's sand mass in each cavity [kg]
+        scalarList localMasses() const;
+
+        //- This processor's air-cell volume of each cavity and the part
+        //  of it filled below the threshold [m^3]
+        void localUnfilled(scalarList& volume, scalarList& unfilled) const;
 
         //- Open the file and write its header
         void openFile();

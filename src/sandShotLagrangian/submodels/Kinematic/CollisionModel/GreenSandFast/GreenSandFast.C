@@ -171,7 +171,7 @@ bool Foam::GreenSandFast<CloudType>::gather
     if (Pstream::parRun())
     {
         // The lent images are one list for all
-        reduce(sameParticles, andOp<bool>());
+        sameParticles = rankReductions::all(sameParticles);
     }
     if (!sameParticles)
     {
@@ -305,7 +305,7 @@ void Foam::GreenSandFast<CloudType>::subStep
     if (Pstream::parRun())
     {
         // One list for all: the lent images change at a rebuild
-        reduce(maxMoveSqr, maxOp<double>());
+        maxMoveSqr = rankReductions::max(maxMoveSqr);
     }
     if (partialRebuild_ && !Pstream::parRun() && cyclicPoint_.empty())
     {
@@ -484,33 +484,33 @@ void Foam::GreenSandFast<CloudType>::restoreVelocities(TrackCloudType& cloud)
     }
     if (Pstream::parRun())
     {
-        List<labelList> keys(Pstream::nProcs());
-        List<vectorField> velocities(Pstream::nProcs());
-        DynamicList<label> ownKeys;
-        DynamicList<vector> ownU;
+        // Each left particle's identity and velocity as five scalars
+        // (exact), in one gather and scatter for all
+        List<scalarList> leftState(Pstream::nProcs());
+        DynamicList<scalar> own;
         for (label i = 0; i < n; ++i)
         {
             if (!given[i])
             {
-                ownKeys.append(origProc_[i]);
-                ownKeys.append(origId_[i]);
-                ownU.append(toFoam(U_[i]));
+                own.append(origProc_[i]);
+                own.append(origId_[i]);
+                own.append(U_[i].x);
+                own.append(U_[i].y);
+                own.append(U_[i].z);
             }
         }
-        keys[Pstream::myProcNo()] = ownKeys;
-        velocities[Pstream::myProcNo()] = ownU;
-        Pstream::gatherList(keys);
-        Pstream::scatterList(keys);
-        Pstream::gatherList(velocities);
-        Pstream::scatterList(velocities);
+        leftState[Pstream::myProcNo()] = own;
+        Pstream::gatherList(leftState);
+        Pstream::scatterList(leftState);
 
         std::unordered_map<uint64_t, vector> left;
-        forAll(keys, proc)
+        for (const scalarList& state : leftState)
         {
-            for (label q = 0; q < velocities[proc].size(); ++q)
+            for (label q = 0; q < state.size()/5; ++q)
             {
-                left[identityKey(keys[proc][2*q], keys[proc][2*q + 1])] =
-                    velocities[proc][q];
+                const scalar* s = &state[5*q];
+                left[identityKey(label(s[0]), label(s[1]))] =
+                    vector(s[2], s[3], s[4]);
             }
         }
         for (parcelType* pPtr : arrived)
@@ -617,10 +617,20 @@ void Foam::GreenSandFast<CloudType>::advance
     restoreVelocities(cloud);
 
     ++steps_;
+
+    // The line's counts in two reductions
+    label particles = nReal_;
+    label pairs = label(nbr_.size());
+    label images = label(x_.size()) - nReal_;
+    label crossed = crossedHistories_ - crossed0;
+    rankReductions::sum(particles, pairs);
+    if (Pstream::parRun())
+    {
+        rankReductions::sum(images, crossed);
+    }
     Info<< "    greenSandFast: " << nSub << " sub-steps, "
-        << returnReduce(nReal_, sumOp<label>()) << " particles, "
-        << returnReduce(label(nbr_.size()), sumOp<label>())
-        << " listed pairs, " << rebuilds_ - rebuilds0 << " list rebuilds";
+        << particles << " particles, " << pairs << " listed pairs, "
+        << rebuilds_ - rebuilds0 << " list rebuilds";
     if (partialRebuild_)
     {
         Info<< " (" << partialRebuilds_ - partialRebuilds0
@@ -635,10 +645,7 @@ void Foam::GreenSandFast<CloudType>::advance
     {
         // The halo: images of other processors' particles held here, whose
         // state crosses at every sub-step (the parallel runs' traffic)
-        Info<< ", " << returnReduce(label(x_.size()) - nReal_,
-                                    sumOp<label>())
-            << " images lent, "
-            << returnReduce(crossedHistories_ - crossed0, sumOp<label>())
+        Info<< ", " << images << " images lent, " << crossed
             << " pair histories from another processor";
     }
     if (time.writeTime() && tetTransforms_.valid())

@@ -106,6 +106,7 @@ SourceFiles
 #include "greenSandContactBatch.H"
 #include "collisionHistories.H"
 #include "PositionTrackingCloud.H"
+#include "rankReductions.H"
 
 #include <algorithm>
 #include <cstdint>
@@ -334,6 +335,11 @@ private:
             std::vector<std::vector<label>> wallSent_, wallReceived_;
             std::vector<std::vector<label>> haloSent_;
             std::vector<label> haloStart_, haloSize_;
+
+            //- The images' state as it crosses at each sub-step (kept, so
+            //  that a sub-step allocates nothing)
+            std::vector<std::vector<contactLaw::vec3>>
+                haloSendBuffer_, haloReceiveBuffer_;
             bool wallBinsBuilt_;
 
 

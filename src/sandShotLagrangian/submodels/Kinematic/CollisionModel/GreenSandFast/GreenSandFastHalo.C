@@ -104,39 +104,65 @@ void Foam::GreenSandFast<CloudType>::exchangeHalo(const double reach)
 template<class CloudType>
 void Foam::GreenSandFast<CloudType>::updateHalo()
 {
+    using contactLaw::vec3;
+
     if (!Pstream::parRun())
     {
         return;
     }
 
+    // Every sub-step: the images' sizes are known on both sides since
+    // exchangeHalo, so the state goes as raw messages (as a processor
+    // patch swaps its field), without PstreamBuffers' all-to-all of sizes
     const label nProcs = Pstream::nProcs();
-    PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    haloSendBuffer_.resize(nProcs);
+    haloReceiveBuffer_.resize(nProcs);
+    const label startOfRequests = Pstream::nRequests();
     for (label proc = 0; proc < nProcs; ++proc)
     {
-        if (proc == Pstream::myProcNo()) continue;
-        const std::vector<label>& sent = haloSent_[proc];
-        vectorField vectors(3*label(sent.size()));
-        for (label q = 0; q < label(sent.size()); ++q)
-        {
-            vectors[3*q] = toFoam(x_[sent[q]]);
-            vectors[3*q + 1] = toFoam(U_[sent[q]]);
-            vectors[3*q + 2] = toFoam(L_[sent[q]]);
-        }
-        UOPstream toProc(proc, buffers);
-        toProc << vectors;
+        std::vector<vec3>& in = haloReceiveBuffer_[proc];
+        in.resize(3*haloSize_[proc]);
+        if (proc == Pstream::myProcNo() || in.empty()) continue;
+        UIPstream::read
+        (
+            Pstream::commsTypes::nonBlocking,
+            proc,
+            reinterpret_cast<char*>(in.data()),
+            std::streamsize(in.size()*sizeof(vec3))
+        );
     }
-    buffers.finishedSends();
+    for (label proc = 0; proc < nProcs; ++proc)
+    {
+        const std::vector<label>& sent = haloSent_[proc];
+        std::vector<vec3>& out = haloSendBuffer_[proc];
+        out.resize(3*sent.size());
+        if (proc == Pstream::myProcNo() || out.empty()) continue;
+        for (size_t q = 0; q < sent.size(); ++q)
+        {
+            out[3*q] = x_[sent[q]];
+            out[3*q + 1] = U_[sent[q]];
+            out[3*q + 2] = L_[sent[q]];
+        }
+        UOPstream::write
+        (
+            Pstream::commsTypes::nonBlocking,
+            proc,
+            reinterpret_cast<const char*>(out.data()),
+            std::streamsize(out.size()*sizeof(vec3))
+        );
+    }
+    Pstream::waitRequests(startOfRequests);
+
     for (label proc = 0; proc < nProcs; ++proc)
     {
         if (proc == Pstream::myProcNo()) continue;
-        UIPstream fromProc(proc, buffers);
-        const vectorField vectors(fromProc);
+        const std::vector<vec3>& in = haloReceiveBuffer_[proc];
         const label start = haloStart_[proc];
         for (label q = 0; q < haloSize_[proc]; ++q)
         {
-            x_[start + q] = toContact(vectors[3*q]);
-            U_[start + q] = toContact(vectors[3*q + 1]);
-            L_[start + q] = toContact(vectors[3*q + 2]);
+            x_[start + q] = in[3*q];
+            U_[start + q] = in[3*q + 1];
+            L_[start + q] = in[3*q + 2];
         }
     }
 }

@@ -37,7 +37,7 @@ void Foam::GreenSandFast<CloudType>::buildNeighbours
     // identity, as the images are numbered anew
     if (Pstream::parRun())
     {
-        reduce(rMax, maxOp<double>());
+        rMax = rankReductions::max(rMax);
     }
     const std::vector<int64_t> oldIdentity(identity_);
 

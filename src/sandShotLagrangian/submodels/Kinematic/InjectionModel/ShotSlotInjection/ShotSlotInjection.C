@@ -7,6 +7,7 @@
 #include "mathematicalConstants.H"
 #include "Tuple2.H"
 #include "shotColumn.H"
+#include "rankReductions.H"
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -709,8 +710,9 @@ bool Foam::ShotSlotInjection<CloudType>::strikeFreeParticles(const scalar t)
 
     // The particles a struck one could touch: the mouth and a diameter
     // around it, from every processor (a few layers' worth)
-    DynamicList<vector> localX;
-    DynamicList<scalar> localR;
+    // Each as its centre and radius, four scalars, in one gather and
+    // scatter for all
+    DynamicList<scalar> local;
     DynamicList<typename CloudType::parcelType*> candidates;
     bool occupied = false;
     for (typename CloudType::parcelType& p : this->owner())
@@ -720,8 +722,10 @@ bool Foam::ShotSlotInjection<CloudType>::strikeFreeParticles(const scalar t)
         {
             continue;
         }
-        localX.append(x);
-        localR.append(0.5*p.d());
+        local.append(x.x());
+        local.append(x.y());
+        local.append(x.z());
+        local.append(0.5*p.d());
         if (inMouth(x, reach, margin))
         {
             occupied = true;
@@ -731,14 +735,10 @@ bool Foam::ShotSlotInjection<CloudType>::strikeFreeParticles(const scalar t)
             }
         }
     }
-    List<List<vector>> allX(Pstream::nProcs());
-    List<List<scalar>> allR(Pstream::nProcs());
-    allX[Pstream::myProcNo()] = localX;
-    allR[Pstream::myProcNo()] = localR;
-    Pstream::gatherList(allX);
-    Pstream::scatterList(allX);
-    Pstream::gatherList(allR);
-    Pstream::scatterList(allR);
+    List<scalarList> all(Pstream::nProcs());
+    all[Pstream::myProcNo()] = local;
+    Pstream::gatherList(all);
+    Pstream::scatterList(all);
 
     label struck = 0;
     scalar momentum = 0;
@@ -751,15 +751,18 @@ bool Foam::ShotSlotInjection<CloudType>::strikeFreeParticles(const scalar t)
         // Resting on the sand below (touching a particle deeper in): the
         // stream is backed up to the slot, the plug cannot drive it on
         bool supported = false;
-        forAll(allX, proci)
+        for (const scalarList& near : all)
         {
-            forAll(allX[proci], k)
+            for (label k = 0; k < near.size()/4; ++k)
             {
-                const vector dx(allX[proci][k] - x);
+                const vector dx
+                (
+                    vector(near[4*k], near[4*k + 1], near[4*k + 2]) - x
+                );
                 if
                 (
                     (dx & direction_) > SMALL*diameter_
-                 && magSqr(dx) < sqr(r + allR[proci][k])
+                 && magSqr(dx) < sqr(r + near[4*k + 3])
                 )
                 {
                     supported = true;
@@ -781,9 +784,11 @@ bool Foam::ShotSlotInjection<CloudType>::strikeFreeParticles(const scalar t)
             ++struck;
         }
     }
-    struckParticles_ += returnReduce(struck, sumOp<label>());
+    label anyOccupied = occupied ? 1 : 0;
+    rankReductions::sum(struck, anyOccupied);
+    struckParticles_ += struck;
     plugMomentum_ += returnReduce(momentum, sumOp<scalar>());
-    return returnReduce(occupied, orOp<bool>());
+    return anyOccupied > 0;
 }
 
 
@@ -802,7 +807,7 @@ bool Foam::ShotSlotInjection<CloudType>::slotOccupied() const
             break;
         }
     }
-    return returnReduce(occupied, orOp<bool>());
+    return rankReductions::any(occupied);
 }
 
 

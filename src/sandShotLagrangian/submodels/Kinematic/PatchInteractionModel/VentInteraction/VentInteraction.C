@@ -125,26 +125,48 @@ Foam::VentInteraction<CloudType>::VentInteraction
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 template<class CloudType>
-Foam::scalarList Foam::VentInteraction<CloudType>::massRetained() const
+void Foam::VentInteraction<CloudType>::groupTotals
+(
+    scalarList& mass,
+    labelList& hits
+) const
 {
-    scalarList total(massRetained_);
+    // Both in one gather and scatter (the counts exact as scalars)
+    const label nGroups = massRetained_.size();
+    scalarList total(2*nGroups);
+    forAll(massRetained_, i)
+    {
+        total[i] = massRetained_[i];
+        total[nGroups + i] = nHits_[i];
+    }
     Pstream::listCombineGather(total, plusEqOp<scalar>());
     Pstream::listCombineScatter(total);
-    return total;
+    mass = SubList<scalar>(total, nGroups);
+    hits.setSize(nGroups);
+    forAll(hits, i)
+    {
+        hits[i] = label(total[nGroups + i]) + nHits0_[i];
+    }
+}
+
+
+template<class CloudType>
+Foam::scalarList Foam::VentInteraction<CloudType>::massRetained() const
+{
+    scalarList mass;
+    labelList hits;
+    groupTotals(mass, hits);
+    return mass;
 }
 
 
 template<class CloudType>
 Foam::labelList Foam::VentInteraction<CloudType>::nHits() const
 {
-    labelList total(nHits_);
-    Pstream::listCombineGather(total, plusEqOp<label>());
-    Pstream::listCombineScatter(total);
-    forAll(total, i)
-    {
-        total[i] += nHits0_[i];
-    }
-    return total;
+    scalarList mass;
+    labelList hits;
+    groupTotals(mass, hits);
+    return hits;
 }
 
 
@@ -302,8 +324,9 @@ void Foam::VentInteraction<CloudType>::info(Ostream& os)
     // Every time step (the cloud's info is): the sand at the vents now
     census();
 
-    const scalarList mass(massRetained());
-    const labelList hits(nHits());
+    scalarList mass;
+    labelList hits;
+    groupTotals(mass, hits);
 
     forAll(vents_.groups(), groupi)
     {

@@ -153,6 +153,9 @@ public:
         //- Particle centres that reached each vent group's faces
         labelList nHits() const;
 
+        //- Both of the above, from one reduction over the processors
+        void groupTotals(scalarList& mass, labelList& hits) const;
+
         //- Mass [kg] that left the domain through open patches, all
         //  processors, since the start of the shot
         scalar massEscaped() const;
