@@ -335,16 +335,6 @@ Foam::scalarList Foam::CavityMass<CloudType>::localMasses() const
 
 
 template<class CloudType>
-Foam::scalarList Foam::CavityMass<CloudType>::masses() const
-{
-    scalarList mass(localMasses());
-    Pstream::listCombineGather(mass, plusEqOp<scalar>());
-    Pstream::listCombineScatter(mass);
-    return mass;
-}
-
-
-template<class CloudType>
 void Foam::CavityMass<CloudType>::postEvolve()
 {
     // The masses, the cavities' air volumes and their unfilled parts in one

@@ -161,9 +161,6 @@ public:
 
     // Member Functions
 
-        //- Sand mass in each cavity now [kg], summed over processors
-        scalarList masses() const;
-
         //- Record the masses after the cloud has evolved
         virtual void postEvolve();
 };

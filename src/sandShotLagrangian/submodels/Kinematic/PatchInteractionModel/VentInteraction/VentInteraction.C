@@ -161,16 +161,6 @@ Foam::scalarList Foam::VentInteraction<CloudType>::massRetained() const
 
 
 template<class CloudType>
-Foam::labelList Foam::VentInteraction<CloudType>::nHits() const
-{
-    scalarList mass;
-    labelList hits;
-    groupTotals(mass, hits);
-    return hits;
-}
-
-
-template<class CloudType>
 Foam::scalar Foam::VentInteraction<CloudType>::massEscaped() const
 {
     return massEscaped0_ + returnReduce(massEscaped_, sumOp<scalar>());

@@ -150,10 +150,9 @@ public:
         //- Mass [kg] resting against each vent group, all processors
         scalarList massRetained() const;
 
-        //- Particle centres that reached each vent group's faces
-        labelList nHits() const;
-
-        //- Both of the above, from one reduction over the processors
+        //- The mass resting against each vent group and the particle
+        //  centres that reached its faces, all processors, from one
+        //  reduction
         void groupTotals(scalarList& mass, labelList& hits) const;
 
         //- Mass [kg] that left the domain through open patches, all
