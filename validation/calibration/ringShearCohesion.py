@@ -4,21 +4,20 @@
 
 Runs run/calibration/ringShear's Schulze procedure (test size, at 5 MPa:
 directions.RING_SHEAR_MODULUS; pre-shear at 1000 Pa, shear to failure at
-250, 500 and 750 Pa) at three surface energies W = 0, 0.25 and 0.5
-J/m^2, two fills each (SEEDS; 6 runs, about 14 minutes on 2 cores), and
-checks:
-- the cohesion intercept of each cohesive sand is above the cohesionless
-  one's by more than the stage scatter: the standard deviation of a
-  failure point between the two fills of the same sand, pooled over the 9
-  pairs (about 20 Pa). The step between the two cohesive sands is
-  printed, not checked: with the pre-shears run to steady flow (18 mm
-  the first) it is within the scatter at this size (+6 Pa, 0.3 stage
-  scatters; 0 to 0.125 to 0.25 gave +16 and +62 Pa, 0.4 and 1.4 of its
-  45 Pa; W 1 steps 1.4 scatters above 0.5, but its first pre-shear
-  dilates by up to 1.3 mm, not steady flow: run/calibration/README.md);
+250, 500 and 750 Pa) at three surface energies W = 0, 0.5 and 1 J/m^2,
+two fills each (SEEDS; 6 runs, about 15 minutes on 2 cores), with the
+first pre-shear 27 mm long (FIRST_PRESHEAR_TIME; the case's is 18 mm:
+at W 1 a fill still dilated through 1.3 mm of its averaged half at 18
+mm, and at most 0.6 mm at 27), and checks:
+- the cohesion intercept rises with W: each step (W 0 to 0.5, 0.5 to 1)
+  by more than the stage scatter, the standard deviation of a failure
+  point between the two fills of the same sand, pooled over the 9 pairs
+  (about 40 Pa; 2026-12-25: +91 and +71 Pa, 2.4 and 1.8 scatters; with
+  W 0, 0.25 and 0.5 the second step was +6 Pa, inside the scatter:
+  run/calibration/README.md);
 - every pre-shear is steady flow: over its averaged half the lid sinks
   or rises by less than the case's steadyLidTravel (a sixth of a
-  cluster; at most 0.29 mm of its 0.67 in the runs of 2026-12-24);
+  cluster; at most 0.60 mm of its 0.67 in the runs of 2026-12-25);
 - the rise against Rumpf's tensile strength of a bed of bonded spheres
   (Rumpf, Chem. Ing. Tech. 30, 1958), sigma_t = 9/8 (1 - eps)/eps F/d^2
   with the pull-off force F = 3/2 pi R* W of the law's constant cohesion
@@ -26,7 +25,8 @@ checks:
   intercept by the yield locus' slope, c = sigma_t tan(phi): within a
   factor RUMPF_FACTOR (Rumpf's estimate takes the coordination number as
   pi/eps, and the law's adhesive friction load adds to the strength: the
-  rise is 0.9-2.0 times Rumpf's over three realisations of the runs).
+  rise was 0.9-2.0 times Rumpf's over three realisations of the runs
+  with W 0.25 and 0.5, 1.22 and 1.08 at W 0.5 and 1).
 
 The intercept is read at the runs' common friction angle (one slope
 fitted to all 18 failure points, an intercept for each W: the mean of its
@@ -46,6 +46,7 @@ the same steady state.
 import concurrent.futures
 import math
 import os
+import re
 import subprocess
 
 import directions as D
@@ -53,9 +54,12 @@ import verification as V
 
 LOCUS = 'postProcessing/lagrangian/sandCloud/shear/%s/yieldLocus.dat'
 PRESHEAR = 'postProcessing/lagrangian/sandCloud/shear/%s/preShear.dat'
-# [J/m^2]: two cohesive sands, the case's W (0.05) five and ten times
-# over, where the rise over W 0 is several stage scatters (+78 and +84 Pa)
-W_VALUES = (0, 0.25, 0.5)
+# [J/m^2]: two cohesive sands, the case's W (0.05) ten and twenty times
+# over, whose steps are each above the stage scatter
+W_VALUES = (0, 0.5, 1)
+# [s] the first pre-shear, 27 mm at preShearSpeed: the W 1 fills reach
+# steady flow (the case's 6 s, 18 mm, serves W up to 0.5)
+FIRST_PRESHEAR_TIME = 9
 SEEDS = (0, 1)              # fills a value (the lattice jitter)
 SWITCH_TIME = 0.5           # [s] the first write (writeInterval 0.5 s of
                             # procedures/schulze) after loadTime (0.4 s)
@@ -88,6 +92,21 @@ def run(folder, cohesion, seed):
         subprocess.run(['sandShotFoam'], cwd=folder, check=True, stdout=log,
                        stderr=subprocess.STDOUT)
     return '%g' % SWITCH_TIME
+
+
+def set_first_preshear(folder):
+    """procedures/schulze's firstPreShearTime to FIRST_PRESHEAR_TIME (a
+    text edit: foamDictionary does not keep the file's #eval entries)."""
+    path = os.path.join(folder, 'procedures', 'schulze')
+    with open(path) as f:
+        text = f.read()
+    text, n = re.subn(r'^firstPreShearTime\s+[^;]+;',
+                      'firstPreShearTime %g;' % FIRST_PRESHEAR_TIME, text,
+                      count=1, flags=re.M)
+    if n != 1:
+        raise SystemExit('%s: no firstPreShearTime entry' % path)
+    with open(path, 'w') as f:
+        f.write(text)
 
 
 def value(folder, dict_file, entry):
@@ -149,9 +168,9 @@ def analyse(loci, folder, travel):
                 'scatter' % W_VALUES[k], (common[k] - common[0])/scatter,
                 lower=1)
     for k in range(2, len(W_VALUES)):
-        print('step W %g -> %g: %+.0f Pa, %.2f stage scatters (not checked)'
-              % (W_VALUES[k - 1], W_VALUES[k], common[k] - common[k - 1],
-                 (common[k] - common[k - 1])/scatter))
+        V.bound('cohesion intercept step, W %g -> %g, over the stage '
+                'scatter' % (W_VALUES[k - 1], W_VALUES[k]),
+                (common[k] - common[k - 1])/scatter, lower=1)
 
     # Steady pre-shears: the case's steadyLidTravel is clusterDiameter/6
     d = value(folder, 'system/shearParameters', 'clusterDiameter')
@@ -181,6 +200,9 @@ def main():
                         [('particleParticle/cohesionEnergy', 0),
                          D.RING_SHEAR_MODULUS])
                 for seed in SEEDS] for w in W_VALUES]
+    for fills in folders:
+        for folder in fills:
+            set_first_preshear(folder)
     jobs = [(f, w, seed) for w, fills in zip(W_VALUES, folders)
             for f, seed in zip(fills, SEEDS)]
     with concurrent.futures.ThreadPoolExecutor(2) as pool:

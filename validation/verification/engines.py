@@ -45,6 +45,17 @@ on a plane at 30 mm, counting downward crossings + and upward ones -, must
 count the mass of the spheres that end below it less those that start
 there, to 1e-9 (2026-12-24: 315 spheres, 3.2986722863e-3 kg both).
 
+The fast engine evaluates the walls given by formula (analyticWalls: a
+tester's planes and cylinders) only for the particles that may reach one
+before its list is next rebuilt (within twice the skin; again once a wall
+has shifted by the skin). Check, on the ring shear (run/calibration/
+ringShear, test size, 5 MPa, to 1 s of its steady procedure: the fill, the
+lid's load and 0.6 s of shear) against the same run with
+skipWallsOutOfReach false (every particle against each wall at every
+sub-step): a fifth to 95 % of the particle-sub-steps in reach (2026-12-25:
+55 % to 2.5 s of the Schulze procedure), and the positions, velocities and
+spins at 1 s and the four walls' load series the same to the bit.
+
 The fast engine renews only the rows of the particles that have moved a
 fifth of the skin on request (partialRebuild true, serial runs). Checks,
 on the bed run to 100 ms (from 70 ms on fewer than a quarter of the
@@ -176,6 +187,36 @@ def require_same_bits(caseA, caseB):
               V.particle_history(caseA) == V.particle_history(caseB))
 
 
+def ring_shear_variant(name, entry=None):
+    """run/calibration/ringShear (test size, at 5 MPa as the suite's ring
+    shear checks) to 1 s of its steady procedure (filled, settled, the lid
+    loaded at 0.4 s, then sheared), written binary, with one more entry in
+    greenSandFastCoeffs if given: (case, log)."""
+    case = V.clone('ringShear', 'engines-ringShear-' + name,
+                   os.path.join(V.ROOT, 'run', 'calibration'))
+    V.set_entry(case, 'constant/greenSandCoefficients',
+                'sandParticle/youngsModulus', 5e6)
+    control = os.path.join(case, 'system', 'controlDict')
+    text = open(control).read()
+    new, n1 = re.subn(r'(endTime\s+)\$endTime;', r'\g<1>1;', text, count=1)
+    new, n2 = re.subn(r'(writeFormat\s+)ascii;', r'\g<1>binary;', new,
+                      count=1)
+    V.require('ring shear to 1 s, written binary', n1 == 1 and n2 == 1)
+    open(control, 'w').write(new)
+    if entry:
+        set_fast_entry(case, entry)
+    return case, V.run(case)
+
+
+def in_reach_of_analytic_walls(log):
+    """The last write time's count of the particle-sub-steps in reach of
+    the walls by formula, of all: (in reach, all)."""
+    counts = re.findall(r'particle-sub-steps in reach of the walls by '
+                        r'formula (%s) of (%s)' % (NUMBER, NUMBER), log)
+    V.require('particle-sub-steps in reach counted', bool(counts))
+    return float(counts[-1][0]), float(counts[-1][1])
+
+
 def with_collector(case, height):
     """OpenFOAM's particleCollector on a horizontal square across the box
     at `height` [m], counting downward crossings positive and upward ones
@@ -246,6 +287,26 @@ def main():
     V.require('every face worked out passes none over',
               'wall faces behind a flat site' not in allFacesLog)
     require_same_bits(fastCase, allFacesCase)
+
+    # The walls by formula (the ring shear's trough, rings and lid): a
+    # particle out of reach of all of them until the list's next rebuild
+    # skips them, against every particle evaluated against each
+    reachCase, reachLog = ring_shear_variant('inReach')
+    everyCase, everyLog = ring_shear_variant('everyParticle',
+                                             'skipWallsOutOfReach false')
+    V.header('Particles out of reach of the walls by formula skipped '
+             '(skipWallsOutOfReach) against all evaluated: the ring shear')
+    inReach, every = in_reach_of_analytic_walls(reachLog)
+    V.bound('particle-sub-steps in reach of the walls by formula, of all',
+            inReach/every, lower=0.2, upper=0.95)
+    V.require('evaluating every particle skips none',
+              'in reach of the walls by formula' not in everyLog)
+    for path in ['1/lagrangian/sandCloud/' + f
+                 for f in ('positions', 'U', 'angularMomentum')] + \
+            ['postProcessing/lagrangian/sandCloud/tester/0/%s.dat' % w
+             for w in ('floor', 'inner', 'outer', 'lid')]:
+        V.require('%s the same to the bit' % path,
+                  same_bytes(reachCase, everyCase, path))
 
     # The segments' starts the cloud function objects see: a plane at
     # 30 mm, through which the falling lattice's middle layers pass. Each

@@ -73,6 +73,8 @@ Foam::testerWall::testerWall(const word& name, const dictionary& dict)
     omega_(),
     rotationStart_(0),
     rotation_{-VGREAT, 0, 1, 0},
+    shiftTime_(-VGREAT),
+    shift_(Zero),
     servoLoad_(),
     servoMaxSpeed_(0),
     servoApproachSpeed_(0),
@@ -274,7 +276,7 @@ Foam::label Foam::testerWall::sites
 ) const
 {
     label n = 0;
-    const vector shift(translation(t) + servoDisplacement(t)*direction_);
+    const vector& shift = shiftAt(t);
 
     if (shape_ == shapeType::plane)
     {
@@ -352,6 +354,27 @@ Foam::label Foam::testerWall::sites
 }
 
 
+Foam::scalar Foam::testerWall::clearance
+(
+    const point& x,
+    const scalar r,
+    const scalar t
+) const
+{
+    const vector dx(x - origin_ - shiftAt(t));
+    if (shape_ == shapeType::plane)
+    {
+        // sites() returns nothing beyond the reach of the plane and its
+        // roughness spheres
+        return (dx & direction_) - (r + 0.5*roughDiameter_);
+    }
+    // Within r of the surface, whatever the position along the axis
+    const vector radial(dx - (dx & direction_)*direction_);
+    const scalar rho = mag(radial);
+    return (sandInside_ ? radius_ - rho : rho - radius_) - r;
+}
+
+
 Foam::scalar Foam::testerWall::integrateOmega
 (
     const scalar t0,
@@ -402,6 +425,17 @@ const Foam::testerWall::rotationState& Foam::testerWall::rotationAt
         rotation_ = {t, omega, cos(angle), sin(angle)};
     }
     return rotation_;
+}
+
+
+const Foam::vector& Foam::testerWall::shiftAt(const scalar t) const
+{
+    if (t != shiftTime_)
+    {
+        shift_ = translation(t) + servoDisplacement(t)*direction_;
+        shiftTime_ = t;
+    }
+    return shift_;
 }
 
 
@@ -485,6 +519,7 @@ void Foam::testerWall::advanceServo(const scalar t, const scalar meanLoad)
     const scalar dt = t - servoTime_;
     servoDisplacement_ = servoDisplacement(t);
     servoTime_ = t;
+    shiftTime_ = -VGREAT;
 
     const scalar target = targetLoad(t);
     const scalar gain =
@@ -533,6 +568,7 @@ void Foam::testerWall::setServoState
     servoIntegral_ = integral;
     servoSeated_ = seated;
     servoTime_ = t;
+    shiftTime_ = -VGREAT;
 }
 
 

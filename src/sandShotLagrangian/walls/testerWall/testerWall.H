@@ -139,6 +139,11 @@ private:
         };
         mutable rotationState rotation_;
 
+        //- The translation and servo shift at the time last asked for, as
+        //  the rotation: the same for every particle of a sub-step
+        mutable scalar shiftTime_;
+        mutable vector shift_;
+
         // Servo
         autoPtr<Function1<scalar>> servoLoad_;
         scalar servoMaxSpeed_;
@@ -193,6 +198,7 @@ private:
         //- The angular speed and the angle turned by time t (cached)
         const rotationState& rotationAt(const scalar t) const;
 
+
         //- Rotate v about the rotation axis by the angle of cosine c and
         //  sine s
         vector rotate(const vector& v, const scalar c, const scalar s) const;
@@ -230,6 +236,19 @@ public:
             FixedList<point, maxSites>& points,
             FixedList<vector, maxSites>& velocities
         ) const;
+
+        //- translation(t) + servoDisplacement(t)*direction_ (cached; the
+        //  servo's changes clear it). sites() places the plane and the
+        //  cylinder by this shift alone: the rotation turns only the
+        //  roughness lattice, inside the plane's reach, and the surface
+        //  velocity
+        const vector& shiftAt(const scalar t) const;
+
+        //- A lower bound of the gap between a sphere at x of radius r and
+        //  every site sites() could return at time t (> 0: none). It
+        //  follows the shift: it moves by at most the shift's change
+        scalar clearance(const point& x, const scalar r, const scalar t)
+            const;
 
         //- Axis that torques are taken about: the rotation's, or the
         //  wall's own (plane: through the origin along the normal)

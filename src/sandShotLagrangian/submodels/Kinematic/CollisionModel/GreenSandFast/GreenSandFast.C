@@ -49,6 +49,12 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     ),
     facesBehindFlatSites_(0),
     facesClearOfBoundary_(0),
+    skipWallsOutOfReach_
+    (
+        this->coeffDict().getOrDefault("skipWallsOutOfReach", true)
+    ),
+    analyticEvaluated_(0),
+    analyticAll_(0),
     wallBinSize_(0),
     wallBinOrigin_(Zero),
     wallBinsX_(0),
@@ -58,6 +64,9 @@ Foam::GreenSandFast<CloudType>::GreenSandFast
     wallBinsBuilt_(false),
     nReal_(0),
     uniformPairs_(false),
+    analyticInReachCount_(0),
+    analyticReachRebuilds_(-1),
+    analyticReachRenumberings_(-1),
     listBuilt_(false),
     pairRecordsHeld_(true),
     mixedBuilds_(false),
@@ -665,6 +674,20 @@ void Foam::GreenSandFast<CloudType>::advance
             << " of "
             << returnReduce(facesClearOfBoundary_, sumOp<scalar>())
             << " clear of their boundary";
+    }
+    if
+    (
+        time.writeTime()
+     && skipWallsOutOfReach_
+     && wall_.analyticWallSets().size()
+    )
+    {
+        // The particle-sub-steps since the start that met the walls by
+        // formula, of all
+        vector2D counts(analyticEvaluated_, analyticAll_);
+        reduce(counts, sumOp<vector2D>());
+        Info<< ", particle-sub-steps in reach of the walls by formula "
+            << counts.x() << " of " << counts.y();
     }
     Info<< endl;
 }

@@ -66,6 +66,10 @@ Description
     searched (renumberRows; an injection still rebuilds the whole list).
     Cyclic patches in a parallel run are not supported (a clear error).
 
+    The walls given by formula (analyticWalls: a tester's planes and
+    cylinders) are evaluated for the particles that may reach one before
+    the list is next rebuilt; the others skip them (the same bits).
+
 Usage
     In the cloud's subModels, the same coefficients as pairCollision:
     \verbatim
@@ -80,6 +84,8 @@ Usage
         keepTetTransforms       true;   // false: OpenFOAM's tracking alone
         skipFacesBehindFlatSites true;  // false: every wall face in reach
                                         // worked out (PairCollision's way)
+        skipWallsOutOfReach     true;   // false: every particle against
+                                        // each wall given by formula
         greenSandPairCoeffs { ... }     // as for pairCollision
         greenSandWallCoeffs { ... }
     }
@@ -289,6 +295,13 @@ private:
         bool skipFacesBehindFlatSites_;
         mutable scalar facesBehindFlatSites_, facesClearOfBoundary_;
 
+        //- Whether a particle out of reach of every wall given by formula
+        //  skips them (analyticInReach_; skipWallsOutOfReach, default
+        //  true; false evaluates every particle against each), and the
+        //  particle-sub-steps that met them, of all
+        bool skipWallsOutOfReach_;
+        scalar analyticEvaluated_, analyticAll_;
+
 
         // Wall faces, binned once
 
@@ -420,6 +433,21 @@ private:
 
             // Last sub-step each particle's wall records were touched
             std::vector<label> wallTouched_;
+
+            // Whether a particle may reach a wall given by formula
+            // (analyticWalls: a tester's planes and cylinders): one that
+            // cannot skips them (every particle against each of the ring
+            // shear's four walls at every sub-step was half its run).
+            // Worked out where the particles and the walls stand, within
+            // twice the skin; again at each list rebuild or renumbering
+            // (between two a particle moves at most the skin: it stays
+            // within half of it of where the list was built) and once a
+            // wall has shifted by the skin
+            std::vector<char> analyticInReach_;
+            label analyticInReachCount_;
+            std::vector<vector> analyticReachShift_;
+            label analyticReachRebuilds_;
+            label analyticReachRenumberings_;
 
 
         // The list of the last fluid step: it is kept while the same
@@ -679,6 +707,10 @@ private:
 
         //- Particle-particle forces of the list's touching pairs
         void pairForces(const scalar h);
+
+        //- Which particles may reach an analytic wall, worked out again
+        //  when out of date
+        void updateAnalyticReach(const scalar t);
 
         //- Particle-wall forces: mesh sites and the walls by formula
         void wallForces

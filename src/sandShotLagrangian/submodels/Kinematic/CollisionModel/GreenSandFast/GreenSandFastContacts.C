@@ -452,6 +452,65 @@ void Foam::GreenSandFast<CloudType>::classifyWallSites
 
 
 template<class CloudType>
+void Foam::GreenSandFast<CloudType>::updateAnalyticReach(const scalar t)
+{
+    if (!skipWallsOutOfReach_)
+    {
+        // Every particle against every wall
+        analyticInReach_.assign(nReal_, 1);
+        analyticInReachCount_ = nReal_;
+        return;
+    }
+
+    const auto& sets = wall_.analyticWallSets();
+    const scalar skinSqr = sqr(skin_);
+
+    bool current =
+        analyticReachRebuilds_ == rebuilds_
+     && analyticReachRenumberings_ == renumberings_
+     && label(analyticInReach_.size()) == nReal_;
+    label k = 0;
+    for (auto* set : sets)
+    {
+        for (const testerWall& wall : set->walls())
+        {
+            current =
+                current
+             && label(analyticReachShift_.size()) > k
+             && magSqr(wall.shiftAt(t) - analyticReachShift_[k]) <= skinSqr;
+            ++k;
+        }
+    }
+    if (current)
+    {
+        return;
+    }
+
+    analyticInReach_.assign(nReal_, 0);
+    analyticReachShift_.resize(k);
+    k = 0;
+    for (auto* set : sets)
+    {
+        for (const testerWall& wall : set->walls())
+        {
+            analyticReachShift_[k++] = wall.shiftAt(t);
+            for (label i = 0; i < nReal_; ++i)
+            {
+                if (wall.clearance(toFoam(x_[i]), r_[i], t) <= 2*skin_)
+                {
+                    analyticInReach_[i] = 1;
+                }
+            }
+        }
+    }
+    analyticInReachCount_ =
+        label(std::count(analyticInReach_.begin(), analyticInReach_.end(), 1));
+    analyticReachRebuilds_ = rebuilds_;
+    analyticReachRenumberings_ = renumberings_;
+}
+
+
+template<class CloudType>
 void Foam::GreenSandFast<CloudType>::wallForces
 (
     const scalar t,
@@ -463,6 +522,18 @@ void Foam::GreenSandFast<CloudType>::wallForces
     // Particle-wall: mesh sites as PairCollision classifies them, and the
     // walls given by formula, all through greenSandWall
     const bool analytic = wall_.analyticWallSets().size() > 0;
+    if (analytic && nReal_ > 0)
+    {
+        updateAnalyticReach(t);
+        analyticEvaluated_ += analyticInReachCount_;
+        analyticAll_ += nReal_;
+        // The sets count the sub-steps they saw (their loads' mean), also
+        // when no particle is in reach of them
+        for (auto* set : wall_.analyticWallSets())
+        {
+            set->noteSubStep(t);
+        }
+    }
 
     auto bodyOf = [&](const label i)
     {
@@ -481,7 +552,8 @@ void Foam::GreenSandFast<CloudType>::wallForces
     {
         const label w0 = wallCandidateStart_[i];
         const label w1 = wallCandidateStart_[i + 1];
-        if (w0 == w1 && !analytic)
+        const bool reach = analytic && analyticInReach_[i];
+        if (w0 == w1 && !reach)
         {
             if (!last && wallTouchedSince(i, s - 1))
             {
@@ -494,7 +566,7 @@ void Foam::GreenSandFast<CloudType>::wallForces
 
         classifyWallSites(i, sites);
 
-        if (sites.flatPoints.size() || sites.sharpPoints.size() || analytic)
+        if (sites.flatPoints.size() || sites.sharpPoints.size() || reach)
         {
             vector force, torque;
             wall_.evaluateSites
