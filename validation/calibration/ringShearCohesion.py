@@ -5,7 +5,7 @@
 Runs run/calibration/ringShear's Schulze procedure (test size, at 5 MPa:
 directions.RING_SHEAR_MODULUS; pre-shear at 1000 Pa, shear to failure at
 250, 500 and 750 Pa) at three surface energies W = 0, 0.5 and 1 J/m^2,
-two fills each (SEEDS; 6 runs, about 15 minutes on 2 cores), with the
+two fills each (SEEDS; 6 runs, about 14 minutes on 2 cores), with the
 first pre-shear 27 mm long (FIRST_PRESHEAR_TIME; the case's is 18 mm:
 at W 1 a fill still dilated through 1.3 mm of its averaged half at 18
 mm, and at most 0.6 mm at 27), and checks:
