@@ -71,9 +71,14 @@ of their peaks (measured 2026-12-22: 9e-12 linear, 3e-11 rotational).
 import math
 import os
 import re
+import sys
 
 import verification as V
 from settlingBed import log_series
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                '..', 'calibration'))
+import directions as D  # noqa: E402
 
 
 def engine_case(model, name=None):
@@ -142,21 +147,11 @@ def with_late_sphere(case):
 NUMBER = r'[-+.\deE]+'
 
 
-def within_tet(log):
-    """The last write time's count of the tracking's segments that ended in
-    the tet they began in: (within, all)."""
-    counts = re.findall(r'segments within their tet (%s) of (%s)'
-                        % (NUMBER, NUMBER), log)
-    V.require('segments within their tet counted', bool(counts))
-    return float(counts[-1][0]), float(counts[-1][1])
-
-
-def behind_flat_sites(log):
-    """The last write time's count of the wall faces passed over behind a
-    flat site, of those clear of their boundary: (passed, all)."""
-    counts = re.findall(r'wall faces behind a flat site (%s) of (%s)'
-                        % (NUMBER, NUMBER), log)
-    V.require('wall faces behind a flat site counted', bool(counts))
+def last_count(log, phrase):
+    """The last write time's count "<phrase> N of M" in the greenSandFast
+    line: (N, M)."""
+    counts = re.findall(r'%s (%s) of (%s)' % (phrase, NUMBER, NUMBER), log)
+    V.require('%s counted' % phrase, bool(counts))
     return float(counts[-1][0]), float(counts[-1][1])
 
 
@@ -192,10 +187,7 @@ def ring_shear_variant(name, entry=None):
     shear checks) to 1 s of its steady procedure (filled, settled, the lid
     loaded at 0.4 s, then sheared), written binary, with one more entry in
     greenSandFastCoeffs if given: (case, log)."""
-    case = V.clone('ringShear', 'engines-ringShear-' + name,
-                   os.path.join(V.ROOT, 'run', 'calibration'))
-    V.set_entry(case, 'constant/greenSandCoefficients',
-                'sandParticle/youngsModulus', 5e6)
+    case = D.clone('ringShear', 'engines', name, [D.RING_SHEAR_MODULUS])
     control = os.path.join(case, 'system', 'controlDict')
     text = open(control).read()
     new, n1 = re.subn(r'(endTime\s+)\$endTime;', r'\g<1>1;', text, count=1)
@@ -206,15 +198,6 @@ def ring_shear_variant(name, entry=None):
     if entry:
         set_fast_entry(case, entry)
     return case, V.run(case)
-
-
-def in_reach_of_analytic_walls(log):
-    """The last write time's count of the particle-sub-steps in reach of
-    the walls by formula, of all: (in reach, all)."""
-    counts = re.findall(r'particle-sub-steps in reach of the walls by '
-                        r'formula (%s) of (%s)' % (NUMBER, NUMBER), log)
-    V.require('particle-sub-steps in reach counted', bool(counts))
-    return float(counts[-1][0]), float(counts[-1][1])
 
 
 def with_collector(case, height):
@@ -266,7 +249,7 @@ def main():
                                        'keepTetTransforms false')
     V.header('The kept tet transforms (keepTetTransforms) against '
              'OpenFOAM\'s tracking alone')
-    within, segments = within_tet(fastLog)
+    within, segments = last_count(fastLog, 'segments within their tet')
     V.bound('segments tracked within their tet, of all', within/segments,
             lower=0.5, upper=0.9999)
     V.require('OpenFOAM\'s tracking alone counts no segment',
@@ -281,7 +264,7 @@ def main():
         'allWallFaces', 'skipFacesBehindFlatSites false')
     V.header('Wall faces behind a flat site passed over '
              '(skipFacesBehindFlatSites) against every face worked out')
-    passed, clear = behind_flat_sites(fastLog)
+    passed, clear = last_count(fastLog, 'wall faces behind a flat site')
     V.bound('faces passed over behind a flat site, of those clear of '
             'their boundary', passed/clear, lower=0.1, upper=1)
     V.require('every face worked out passes none over',
@@ -296,7 +279,8 @@ def main():
                                              'skipWallsOutOfReach false')
     V.header('Particles out of reach of the walls by formula skipped '
              '(skipWallsOutOfReach) against all evaluated: the ring shear')
-    inReach, every = in_reach_of_analytic_walls(reachLog)
+    inReach, every = last_count(
+        reachLog, 'particle-sub-steps in reach of the walls by formula')
     V.bound('particle-sub-steps in reach of the walls by formula, of all',
             inReach/every, lower=0.2, upper=0.95)
     V.require('evaluating every particle skips none',
