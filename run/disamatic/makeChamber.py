@@ -25,6 +25,10 @@ import sys
 
 # The longest step the slot's gate allows for 4 mm clusters [s]
 SLOT_STEP = 9e-5
+# The mesh's size from which the pressure's PCG takes a GAMG preconditioner
+# instead of FDIC (system/fvSolution: GAMG took 1.43 times FDIC's air time on
+# 1226 cells, 0.90 on 9808)
+GAMG_CELLS = 8000
 
 
 @functools.lru_cache(maxsize=None)
@@ -271,11 +275,16 @@ def main():
     lines += ['', '// Pressure probes (probes in controlDict): under the slot, the '
               'chamber\'s centre, ' + ', '.join(pockets),
               'probeLocations (' + ' '.join(probes) + ');']
+    cells = sum(1 for i in range(nx) for j in range(ny) for k in range(nz)
+                if fluid(centre(i), centre(j), centre(k)))
+    # The pressure's preconditioner by the mesh's size (system/fvSolution)
+    lines += ['', '// The pressure\'s preconditioner (system/fvSolution): '
+              f'GAMG from {GAMG_CELLS} air cells, here {cells}',
+              'pressurePreconditioner '
+              f"{'GAMG' if cells >= GAMG_CELLS else 'FDIC'};"]
     with open('system/chamberGeometry', 'w') as out:
         out.write('\n'.join(lines) + '\n')
 
-    cells = sum(1 for i in range(nx) for j in range(ny) for k in range(nz)
-                if fluid(centre(i), centre(j), centre(k)))
     print(f"makeChamber: size {size}, chamber {W:g} x {H:g} x {D:g} mm, "
           f"{cells} air cells of {c:g} mm, patches "
           + ', '.join(f"{k} ({len(f)} faces)" for k, f in sorted(facets.items())))

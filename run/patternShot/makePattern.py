@@ -40,6 +40,9 @@ PLATES = ('swingPlate', 'pressurePlate')
 # a pattern's wall patch; the plate's own (swingPlate, pressurePlate) is
 # the blocks' end, the plate where it has no pattern
 PATTERN = {'swingPlate': 'swingPattern', 'pressurePlate': 'pressurePattern'}
+# The mesh's size from which the pressure's PCG takes a GAMG preconditioner
+# (system/fvSolution), as run/disamatic/makeChamber.py's
+GAMG_CELLS = 8000
 
 
 def fail(where, message):
@@ -551,6 +554,12 @@ def main():
         '// Pressure probes: under the slot and the chamber\'s centre',
         f'probeLocations ({v(xc, H - c/2, zc)} {v(W/2, H/2, D/2)});',
     ]
+    # The pressure's preconditioner by the mesh's size (system/fvSolution;
+    # the threshold is run/disamatic/makeChamber.py's)
+    air = sum(nx)*ny*sum(nz)
+    geo += ['', '// The pressure\'s preconditioner (system/fvSolution): '
+            f'GAMG from {GAMG_CELLS} cells, here {air} in the background blocks',
+            f"pressurePreconditioner {'GAMG' if air >= GAMG_CELLS else 'FDIC'};"]
     with open(os.path.join(case, 'system', 'chamberGeometry'), 'w') as out:
         out.write('\n'.join(geo) + '\n')
 
@@ -662,7 +671,6 @@ def main():
         out.write('// Written by makePattern.py: the cavities to weigh\n'
                   + '\n'.join(cavity_lines) + '\n')
 
-    air = sum(nx)*ny*sum(nz)
     print(f"makePattern: {params}: chamber {W:g} x {H:g} x {D:g} mm, "
           f"cells of {c:g} mm ({air} in the background blocks), patterns "
           f"{' '.join(surfaces) or 'none'}, cavities {' '.join(cavs.keys())}, "

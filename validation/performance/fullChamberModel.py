@@ -11,14 +11,15 @@ fluid step: the air's step on 1 and 2 ranks (a1, a2) and the sand's
 parallel efficiency on 2 ranks, e2 = sand1/(2 sand2). From the long one,
 each fluid step's wall time (the `stepClock:` line, microseconds), the
 particles N and the images lent between the ranks I (the halo, whose state
-crosses at every collision sub-step): the sand's part of a step, wall -
-a2, fitted as b2 N over the steps with more than 1e5 particles, and the
-halo's share h2 = I/N.
+crosses at every collision sub-step), and its own mean air step aL (its
+`timeSplit:`; the air's step grows as the sand comes in, g = aL/a2): the
+sand's part of a step, wall - aL, fitted as b2 N over the steps with more
+than 1e5 particles, and the halo's share h2 = I/N.
 
 The model for P ranks, a fluid step:
-- air: a1/P + (a2 - a1/2) log2(P): the compute divides; the part that did
-  not on 2 ranks (the pressure solver's reductions, the mesh's halo) grows
-  with the depth of a reduction tree;
+- air: g (a1/P + (a2 - a1/2) log2(P)): the compute divides; the part that
+  did not on 2 ranks (the pressure solver's reductions, the mesh's halo)
+  grows with the depth of a reduction tree;
 - sand: b1 N/(P e(P)), b1 = 2 b2 e2 the serial cost of a particle a step;
   e(P) = 1/(1 + c h(P)) with c from e2 and h2, and the halo's share h(P) =
   h2 (f(P)/f(2)) (P/2)^(1/3) for blocks of the chamber (a rank's surface
@@ -87,8 +88,14 @@ def main():
     sand1, a1 = split(args.serial)
     sand2, a2 = split(args.parallel)
     e2 = sand1/(2*sand2)
+    # The air's step grows as the sand comes in (the pressure's iterations
+    # with alpha_c's contrasts): the long run's own mean air step, from its
+    # timeSplit, is the one to take from its steps' wall time, and it
+    # scales the short runs' air steps for the rest of the shot
+    aLong = split(args.long)[1]
+    growth = aLong/a2
     rows = [r for r in steps(args.long) if r[1] > 1e5]
-    b2 = sum((r[0] - a2)*r[1] for r in rows)/sum(r[1]**2 for r in rows)
+    b2 = sum((r[0] - aLong)*r[1] for r in rows)/sum(r[1]**2 for r in rows)
     h2 = sum(r[2]/r[1] for r in rows)/len(rows)
     c = (1/e2 - 1)/h2
     b1 = 2*b2*e2
@@ -96,6 +103,8 @@ def main():
     print('air a fluid step: %.3f s on 1 rank, %.3f s on 2 (%.2fx); sand on '
           '2 ranks %.0f %% efficient (first part of the shot)'
           % (a1, a2, a1/a2, 100*e2))
+    print('air a fluid step of the long run on 2 ranks: %.3f s (%.2f times '
+          'the first part\'s)' % (aLong, growth))
     print('long run: %d steps with N > 1e5, to t = %.4f s and N = %d: sand '
           '%.3g s a particle a step on 2 ranks, %.3g on one; halo %.1f %% '
           'of the particles' % (len(rows), rows[-1][4], rows[-1][1], b2, b1,
@@ -109,7 +118,7 @@ def main():
           '| a packed ms [s] |')
     print('|---|---|---|---|---|---|')
     for P in [int(x) for x in args.ranks.split(',')]:
-        air = a1 if P == 1 else a1/P + (a2 - a1/2)*math.log2(P)
+        air = growth*(a1 if P == 1 else a1/P + (a2 - a1/2)*math.log2(P))
         h = h2*FACES.get(P, 4.5)/FACES[2]*(P/2)**(1/3) if P > 1 else 0
         e = 1/(1 + c*h)
         # the particles rise linearly over the shot, then stay
