@@ -22,7 +22,9 @@ On the normalImpact case:
   upperSlope radii are reversed, stops naming the entry;
 - a wall given by formula (analyticWalls) with an unknown shape, a negative
   radius, a servo on a cylinder, a servo without its speed limit or a
-  rotation that would move its surface stops the run naming the entry.
+  rotation that would move its surface stops the run naming the entry;
+- an air step of fewer than one sand step (system/controlDict
+  sandStepsPerAirStep 0) stops naming the entry and controlDict.
 """
 
 import os
@@ -163,6 +165,11 @@ def main():
              ['rotation', 'normal', where])):
         expect_error(label, lambda c, m=motion:
                      normalImpact.with_plane(c, 0, 1.0, motion=m), words)
+
+    # The air's step as a number of the sand's steps
+    expect_error('sandStepsPerAirStep 0',
+                 setter('sandStepsPerAirStep', 0, 'system/controlDict'),
+                 ['sandStepsPerAirStep', 'controlDict'])
 
     # Unsafe sub-step: 1e-4 s with one sub-step; t_R = 1.22e-4 s
     _, log = expect_error(

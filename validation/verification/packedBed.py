@@ -24,6 +24,11 @@ The coarse-grained drag (coarseGrainDrag, grainDiameter 0.25 mm: each 1 mm
 sphere stands for 64 grains) at two speeds: the same bed must then drop the
 pressure of a bed of 0.25 mm grains at the same porosity (Ergun with
 d = 0.25 mm, 16 times the viscous term), to the same tolerances.
+
+The air solved at every second step of the sand (system/controlDict
+sandStepsPerAirStep 2) at 0.5 m/s: the same drops, to the same tolerances,
+as the air's step then carries the momentum the bed gave it over both of
+the sand's steps (half of it if only the last step's were kept).
 """
 
 import os
@@ -50,14 +55,20 @@ def cell(i, j, k):
 def main():
     V.header('Packed bed against the Ergun equation')
     measured = []
-    runs = [(u, None) for u in (0.05, 0.1, 0.2, 0.5, 1.0)]
-    runs += [(u, GRAIN) for u in (0.02, 0.1)]
-    for u, grain in runs:
+    runs = [(u, None, 1) for u in (0.05, 0.1, 0.2, 0.5, 1.0)]
+    runs += [(u, GRAIN, 1) for u in (0.02, 0.1)]
+    runs += [(0.5, None, 2)]
+    for u, grain, airSteps in runs:
         d = grain or D
-        case = V.clone('packedBed', 'packedBed-%g%s'
-                       % (u, '-grain%g' % grain if grain else ''))
+        case = V.clone('packedBed', 'packedBed-%g%s%s'
+                       % (u, '-grain%g' % grain if grain else '',
+                          '-air%d' % airSteps if airSteps > 1 else ''))
         for entry in ('boundaryField/inlet/value', 'internalField'):
             V.set_entry(case, '0/U', entry, 'uniform (0 %g 0)' % u)
+        if airSteps > 1:
+            V.header('the air solved every %d steps of the sand' % airSteps)
+            V.set_entry(case, 'system/controlDict', 'sandStepsPerAirStep',
+                        airSteps)
         if grain:
             V.header('coarseGrainDrag, grains of %g mm in the 1 mm spheres'
                      % (1e3*grain))
@@ -75,7 +86,7 @@ def main():
                 rel_tol=1e-6)
         V.check('  bed pressure drop [Pa], Re_p = %.3g' % (u*d/NU), dp,
                 ergun_gradient(u, e, d)*L, rel_tol=0.10)
-        if not grain:
+        if not grain and airSteps == 1:
             measured.append((u, dp))
         p = V.internal_field(case, '0.01', 'p')
         j1, j2 = 15, 24                          # y = 15.5 and 24.5 mm

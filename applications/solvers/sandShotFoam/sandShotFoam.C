@@ -139,9 +139,24 @@ int main(int argc, char *argv[])
         sandCloud.evolve();
         sandSeconds += stepTimer.cpuTimeIncrement();
 
-        air.correctAlphac(sandCloud);
+        // The air is solved at every sandStepsPerAirStep-th of the sand's
+        // steps, over their sum: it gets the sand's momentum of all of them
+        // and the sand's displacement since its last step
+        const bool airStep = air.solvesThisStep();
+        air.keepSandSources(sandCloud);
+        if (airStep)
+        {
+            air.correctAlphac(sandCloud);
+        }
 
-        if (air.coupled())
+        const scalar sandDeltaT = runTime.deltaTValue();
+        const label sandSteps = air.sandStepsPerAirStep();
+        if (air.coupled() && airStep && sandSteps > 1)
+        {
+            runTime.setDeltaT(sandSteps*sandDeltaT, false);
+        }
+
+        if (air.coupled() && airStep)
         {
             // The air's fields (airPhase creates them for coupled runs)
             volVectorField& U = air.U();
@@ -188,6 +203,10 @@ int main(int argc, char *argv[])
                 }
             }
 
+            if (sandSteps > 1)
+            {
+                runTime.setDeltaT(sandDeltaT, false);
+            }
             air.checkCourant();
         }
         airSeconds += stepTimer.cpuTimeIncrement();

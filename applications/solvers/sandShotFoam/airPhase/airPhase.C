@@ -184,10 +184,22 @@ Foam::airPhase::airPhase(fvMesh& mesh)
     (
         mesh.time().controlDict().getOrDefault<scalar>("maxCourant", 5)
     ),
+    sandStepsPerAirStep_
+    (
+        mesh.time().controlDict().getOrDefault<label>("sandStepsPerAirStep", 1)
+    ),
     coupled_(false),
+    alphacStarted_(false),
     pRefCell_(0),
     pRefValue_(0)
 {
+    if (sandStepsPerAirStep_ < 1)
+    {
+        FatalIOErrorInFunction(mesh.time().controlDict())
+            << "sandStepsPerAirStep = " << sandStepsPerAirStep_
+            << " must be at least 1 in " << mesh.time().controlDict().name()
+            << nl << exit(FatalIOError);
+    }
     if (!(maxCourant_ > 0))
     {
         FatalIOErrorInFunction(mesh.time().controlDict())
@@ -336,8 +348,13 @@ void Foam::airPhase::correctAlphac(const basicKinematicCollidingCloud& cloud)
     // The sand a run starts with (a bed injected in place at its first
     // step, or the particles of a restart) is its initial state, not sand
     // entering: it displaces no air
-    if (mesh_.time().timeIndex() == mesh_.time().startTimeIndex() + 1)
+    if
+    (
+        !alphacStarted_
+     && mesh_.time().timeIndex() > mesh_.time().startTimeIndex()
+    )
     {
+        alphacStarted_ = true;
         alphac.oldTime() = max(1 - theta(cloud, false), alphacMin_);
         alphac.oldTime().correctBoundaryConditions();
     }
@@ -346,6 +363,42 @@ void Foam::airPhase::correctAlphac(const basicKinematicCollidingCloud& cloud)
     {
         alphacf_() = fvc::interpolate(alphac_());
         alphaPhi_() = alphacf_()*phi_();
+    }
+}
+
+
+bool Foam::airPhase::solvesThisStep() const
+{
+    const Time& runTime = mesh_.time();
+    return
+        !coupled_
+     || (runTime.timeIndex() - runTime.startTimeIndex())
+        % sandStepsPerAirStep_ == 0;
+}
+
+
+void Foam::airPhase::keepSandSources(basicKinematicCollidingCloud& cloud)
+{
+    if (!coupled_ || sandStepsPerAirStep_ == 1)
+    {
+        return;
+    }
+    if (UTransKept_.size() != mesh_.nCells())
+    {
+        UTransKept_.setSize(mesh_.nCells(), Zero);
+        UCoeffKept_.setSize(mesh_.nCells(), Zero);
+    }
+    if (solvesThisStep())
+    {
+        cloud.UTrans().field() += UTransKept_;
+        cloud.UCoeff().field() += UCoeffKept_;
+        UTransKept_ = Zero;
+        UCoeffKept_ = Zero;
+    }
+    else
+    {
+        UTransKept_ += cloud.UTrans().field();
+        UCoeffKept_ += cloud.UCoeff().field();
     }
 }
 
@@ -406,7 +459,7 @@ Foam::scalar Foam::airPhase::CourantNumber() const
     );
     return
         0.5*rankReductions::max(max(sumPhi/mesh_.V().field()))
-       *mesh_.time().deltaTValue();
+       *sandStepsPerAirStep_*mesh_.time().deltaTValue();
 }
 
 

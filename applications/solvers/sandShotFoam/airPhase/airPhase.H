@@ -112,7 +112,22 @@ private:
         //  (system/controlDict maxCourant, default 5)
         scalar maxCourant_;
 
+        //- The sand's steps (system/controlDict deltaT) to one step of the
+        //  air (system/controlDict sandStepsPerAirStep, default 1): the air
+        //  at its own Courant number where the sand's injection needs
+        //  shorter steps
+        label sandStepsPerAirStep_;
+
         bool coupled_;
+
+        //- alpha_c has been corrected in the time loop: the sand of its
+        //  first correction there is the run's initial state
+        bool alphacStarted_;
+
+        //- The sand's momentum sources (the cloud's UTrans, UCoeff) of the
+        //  steps since the air was last solved
+        vectorField UTransKept_;
+        scalarField UCoeffKept_;
 
         // Coupled air flow (created by couple())
 
@@ -194,6 +209,22 @@ public:
         //- alpha_c from the cloud's particle volume fraction
         void correctAlphac(const basicKinematicCollidingCloud& cloud);
 
+        label sandStepsPerAirStep() const
+        {
+            return sandStepsPerAirStep_;
+        }
+
+        //- Whether the air is solved at this time step: at every
+        //  sandStepsPerAirStep-th step from the run's start (always when
+        //  not coupled: alpha_c is then corrected at every step)
+        bool solvesThisStep() const;
+
+        //- After the cloud's step: keep its momentum sources on a step the
+        //  air is not solved at, or add those kept to the cloud's on a step
+        //  it is, so that the air's step gets the momentum of all the
+        //  sand's steps it spans (its sources divided by the air's step)
+        void keepSandSources(basicKinematicCollidingCloud& cloud);
+
         //- The viscosity the cloud's drag reads, from the transport model
         void correctViscosity();
 
@@ -263,7 +294,8 @@ public:
             return alphaPhi_();
         }
 
-        //- Largest Courant number of the air (coupled runs)
+        //- Largest Courant number of the air over its own step
+        //  (sandStepsPerAirStep times deltaT; coupled runs)
         scalar CourantNumber() const;
 
         //- Stop the run, naming system/controlDict's maxCourant, when the
