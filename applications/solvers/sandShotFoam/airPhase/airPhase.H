@@ -26,8 +26,17 @@ Description
     (ShotSlotInjection::addPendingVolume), so that theta grows as the sand
     flows in instead of by a whole layer at once (which would send a
     pressure spike through the chamber at each layer). The sand present
-    after a run's first step (a bed injected in place, a restart's
-    particles) is its initial state and displaces nothing.
+    at alpha_c's first correction in the time loop (a bed injected in
+    place, a restart's particles) is its initial state and displaces
+    nothing.
+
+    system/controlDict's sandStepsPerAirStep N (default 1) solves the air
+    at every N-th time step only, over N deltaT: the cloud's momentum
+    sources of the N steps are summed (keepSandSources) and alpha_c is
+    corrected at the air's steps, so that the air gets all the sand's
+    momentum and displacement; in between, the drag reads the last
+    solve's air. The chamber's pressure answers to the air's step (the
+    spikes above), so its cases keep 1 (run/disamatic/README.md).
 
     A coupled run stops with an error naming system/controlDict's
     maxCourant (default 5; the chamber runs below 0.5) when the air's
