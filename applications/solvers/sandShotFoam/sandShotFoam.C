@@ -149,15 +149,16 @@ int main(int argc, char *argv[])
             air.correctAlphac(sandCloud);
         }
 
-        const scalar sandDeltaT = runTime.deltaTValue();
-        const label sandSteps = air.sandStepsPerAirStep();
-        if (air.coupled() && airStep && sandSteps > 1)
-        {
-            runTime.setDeltaT(sandSteps*sandDeltaT, false);
-        }
-
         if (air.coupled() && airStep)
         {
+            // The air's step spans the sand's steps since its last solve
+            const scalar sandDeltaT = runTime.deltaTValue();
+            const label sandSteps = air.sandStepsPerAirStep();
+            if (sandSteps > 1)
+            {
+                runTime.setDeltaT(sandSteps*sandDeltaT, false);
+            }
+
             // The air's fields (airPhase creates them for coupled runs)
             volVectorField& U = air.U();
             volScalarField& p = air.p();
