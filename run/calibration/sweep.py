@@ -19,6 +19,8 @@ sweeps/<case>/:
                                      vent setting 3, coupled): its
                                      pockets and the sand injected
   ./sweep.py -coefficients W,muRpp   some of them (names below)
+  ./sweep.py -coefficients muSpp -values muSpp=0.1,0.2,0.3
+                                     other values than the ranges below
   ./sweep.py -jobs 2                 runs at a time (default: the cores)
   ./sweep.py -realisations 4         each value poured/filled 4 times
                                      (Allrun -seed 0..3): means, their
@@ -313,6 +315,12 @@ def main():
                     metavar='ENTRY=VALUE',
                     help='an entry of the case\'s greenSandCoefficients '
                          'set in every run (repeatable)')
+    ap.add_argument('-values', action='append', default=[],
+                    metavar='COEFFICIENT=V1,V2,...',
+                    help='the values swept for a coefficient, in place of '
+                         'its range in this script\'s docstring '
+                         '(repeatable), e.g. '
+                         'muSpp=0.1,0.2,0.3')
     ap.add_argument('-output', default=None,
                     help='folder of the runs and results (default '
                          'sweeps/<case>)')
@@ -327,6 +335,19 @@ def main():
         if c not in COEFFICIENTS:
             raise SystemExit('sweep: unknown coefficient %s (one of %s)'
                              % (c, ', '.join(COEFFICIENTS)))
+    sweptValues = {c: COEFFICIENTS[c][1] for c in coefs}
+    for v in args.values:
+        c, _, text = v.partition('=')
+        if c not in coefs:
+            raise SystemExit('sweep: -values %s: %s is not among the swept '
+                             'coefficients (%s)' % (v, c, ','.join(coefs)))
+        try:
+            sweptValues[c] = tuple(sorted(float(x) for x in text.split(',')))
+        except ValueError:
+            raise SystemExit('sweep: -values %s: the values must be numbers '
+                             'separated by commas' % v)
+        if len(sweptValues[c]) < 2:
+            raise SystemExit('sweep: -values %s: at least two values' % v)
     spec = CASES[args.case]
     case, options = VARIANTS.get(args.case, (args.case, []))
     fixed = parse_fixed(case, args.set,
@@ -355,7 +376,8 @@ def main():
                         read_value(os.path.join(HERE, case), entry0))
     plan = {}
     for c in coefs:
-        entry, values, _ = COEFFICIENTS[c]
+        entry, _, _ = COEFFICIENTS[c]
+        values = sweptValues[c]
         here = read_value(baseFolders[0], entry)
         plan[c] = []
         for v in values:
@@ -431,7 +453,8 @@ def main():
                 'change of %s [%s]' % (n, unit[n]) for n in names) + ' |',
             '|---|---|' + '---|'*len(names)]
     for c in coefs:
-        _, values, label = COEFFICIENTS[c]
+        label = COEFFICIENTS[c][2]
+        values = sweptValues[c]
         sens.append('| %s | %g to %g | %s |' % (
             label, values[0], values[-1], ' | '.join(
                 ('%+.3g +- %.2g' % changes[c][n]) if nReal > 1
